@@ -1,0 +1,97 @@
+# A Processing-style C++ runtime (P3D semantics) for the shading chapter's sketches.
+#
+#   cmake -S . -B build && cmake --build build        (or ./run.sh, ./test.sh)
+#
+# Every executable lands in build/bin/. A new sketches/<name>.cpp or
+# sketches/<name>/<name>.cpp becomes build/bin/<name> with no edit here.
+cmake_minimum_required(VERSION 3.18)
+project(p3d LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(P3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(P3D_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+find_package(PNG REQUIRED)
+find_package(glm REQUIRED)
+
+set(P3D_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# --- GL loader (glad 2, generated offline: see runtime/third_party/glad/README.md) --------------
+add_library(glad STATIC runtime/third_party/glad/src/gl.c)
+target_include_directories(glad PUBLIC runtime/third_party/glad/include)
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
+file(GLOB P3D_SHADERS CONFIGURE_DEPENDS runtime/render/shaders/*)
+set(P3D_SHADER_HEADER ${CMAKE_BINARY_DIR}/generated/shaders_embedded.h)
+string(REPLACE ";" "|" P3D_SHADER_LIST "${P3D_SHADERS}")
+add_custom_command(
+  OUTPUT ${P3D_SHADER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${P3D_SHADER_HEADER} -DFILES=${P3D_SHADER_LIST}
+          -P ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+  DEPENDS ${P3D_SHADERS} runtime/render/embed_shaders.cmake
+  COMMENT "Embedding shaders" VERBATIM)
+
+# --- p3d_core: the Processing API and its state; no GL, no window (unit-testable) --------------
+file(GLOB P3D_CORE_SOURCES CONFIGURE_DEPENDS runtime/core/*.cpp runtime/api/*.cpp)
+add_library(p3d_core STATIC ${P3D_CORE_SOURCES})
+target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
+target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG)
+target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
+
+# --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
+file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)
+add_library(p3d_gl STATIC ${P3D_GL_SOURCES} ${P3D_SHADER_HEADER})
+target_include_directories(p3d_gl PRIVATE runtime ${CMAKE_BINARY_DIR}/generated)
+# Never link libGL: GLFW loads it itself, and linking it breaks OSMesa.
+target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::OSMESA PkgConfig::GLFW ${CMAKE_DL_LIBS})
+target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
+
+# --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
+add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)
+target_include_directories(p3d PRIVATE runtime)
+target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
+target_compile_options(p3d PRIVATE ${P3D_WARNINGS})
+
+# p3d_add_sketches(<dir>): each <dir>/<name>.cpp and <dir>/<name>/<name>.cpp (with every
+# .cpp beside it) becomes the executable <name>.
+function(p3d_add_sketches dir)
+  file(GLOB singles CONFIGURE_DEPENDS ${dir}/*.cpp)
+  foreach(src ${singles})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE p3d)
+    target_compile_options(${name} PRIVATE ${P3D_WARNINGS})
+  endforeach()
+  file(GLOB folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${dir}/*)
+  foreach(folder ${folders})
+    get_filename_component(name ${folder} NAME)
+    if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/${name}.cpp)
+      file(GLOB srcs CONFIGURE_DEPENDS ${folder}/*.cpp)
+      add_executable(${name} ${srcs})
+      target_link_libraries(${name} PRIVATE p3d)
+      target_compile_options(${name} PRIVATE ${P3D_WARNINGS})
+    endif()
+  endforeach()
+endfunction()
+
+p3d_add_sketches(${CMAKE_SOURCE_DIR}/sketches)
+p3d_add_sketches(${CMAKE_SOURCE_DIR}/examples)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

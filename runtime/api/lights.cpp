@@ -1,0 +1,124 @@
+// lights.cpp - lights(), ambientLight, directionalLight, pointLight, spotLight, falloff.
+//
+// Each light is frozen in eye space with the modelview of the moment it is declared
+// (PGraphicsOpenGL.lightPosition / lightNormal); lightFalloff() and lightSpecular() only set
+// the values that lights created afterwards copy. All lights are dropped at each frame start.
+#include <cmath>
+#include <string>
+
+#include "../core/context.h"
+#include "../core/message.h"
+#include "processing.h"
+
+using p3d::ctx;
+using p3d::Light;
+using p3d::LightKind;
+
+namespace {
+glm::vec3 lightRgb(float r, float g, float b) {
+  return {p3d::lightChannel(r), p3d::lightChannel(g), p3d::lightChannel(b)};
+}
+
+glm::vec4 eyePosition(float x, float y, float z) {
+  return ctx().state.modelview * glm::vec4(x, y, z, 1);
+}
+
+// d = normalize((M^-1)^T n). A zero (or non-finite) direction stays zero: that light then adds
+// no diffuse or specular term, which is what Processing's shader computes for it.
+glm::vec3 eyeDirection(const char* call, float nx, float ny, float nz) {
+  glm::vec3 d = p3d::normalMatrix(ctx().state.modelview) * glm::vec3(nx, ny, nz);
+  float len = glm::length(d);
+  if (!(len > 0) || !std::isfinite(len)) {
+    p3d::warnOnce(std::string(call) + ":direction",
+                  std::string(call) + "(): the direction (" + std::to_string(nx) + ", " +
+                      std::to_string(ny) + ", " + std::to_string(nz) +
+                      ") has no length; this light gives no diffuse or specular light");
+    return glm::vec3(0);
+  }
+  return d / len;
+}
+
+void add(const char* call, Light l) {
+  if (!ctx().state.addLight(l))
+    p3d::warnOnce("lights:max", std::string(call) + "(): can only create 8 lights; this one and "
+                                    "any further lights in this frame are ignored");
+}
+}  // namespace
+
+void lights() {
+  auto& s = ctx().state;
+  s.lights = p3d::LightSet{};
+  s.lights.enabled = true;
+  s.currentFalloff = {1, 0, 0};
+  s.currentLightSpecular = {0, 0, 0};
+  // 0.5 exactly (127.5/255): the docs say 128 (processing/processing#410).
+  ambientLight(127.5f, 127.5f, 127.5f);
+  directionalLight(127.5f, 127.5f, 127.5f, 0, 0, -1);
+}
+
+void noLights() {
+  ctx().state.lights.enabled = false;
+  ctx().state.lights.count = 0;
+}
+
+void ambientLight(float r, float g, float b) { ambientLight(r, g, b, 0, 0, 0); }
+void ambientLight(float r, float g, float b, float x, float y, float z) {
+  Light l;
+  l.kind = LightKind::Ambient;
+  l.ambient = lightRgb(r, g, b);
+  l.position = eyePosition(x, y, z);  // matters only when the falloff is not constant
+  l.falloff = ctx().state.currentFalloff;
+  add("ambientLight", l);
+}
+
+void directionalLight(float r, float g, float b, float nx, float ny, float nz) {
+  Light l;
+  l.kind = LightKind::Directional;
+  l.diffuse = lightRgb(r, g, b);
+  l.specular = ctx().state.currentLightSpecular;
+  l.normal = eyeDirection("directionalLight", nx, ny, nz);
+  l.position = glm::vec4(0, 0, 0, 0);  // w = 0 marks a directional light
+  l.falloff = {1, 0, 0};               // directional lights ignore lightFalloff()
+  add("directionalLight", l);
+}
+
+void pointLight(float r, float g, float b, float x, float y, float z) {
+  Light l;
+  l.kind = LightKind::Point;
+  l.diffuse = lightRgb(r, g, b);
+  l.specular = ctx().state.currentLightSpecular;
+  l.position = eyePosition(x, y, z);
+  l.falloff = ctx().state.currentFalloff;
+  add("pointLight", l);
+}
+
+void spotLight(float r, float g, float b, float x, float y, float z, float nx, float ny, float nz,
+               float angle, float concentration) {
+  Light l;
+  l.kind = LightKind::Spot;
+  l.diffuse = lightRgb(r, g, b);
+  l.specular = ctx().state.currentLightSpecular;
+  l.position = eyePosition(x, y, z);
+  l.normal = eyeDirection("spotLight", nx, ny, nz);
+  l.falloff = ctx().state.currentFalloff;
+  l.spotCos = std::fmax(0.0f, std::cos(angle));  // cones of 90 degrees or more: a hemisphere
+  l.spotExp = std::isfinite(concentration) ? concentration : 0;
+  add("spotLight", l);
+}
+
+void lightFalloff(float constant, float linear, float quadratic) {
+  glm::vec3 f(constant, linear, quadratic);
+  bool finite = std::isfinite(constant) && std::isfinite(linear) && std::isfinite(quadratic);
+  // 1 / (c + l d + q d^2) must stay finite and positive for every distance d >= 0.
+  if (!finite || constant < 0 || linear < 0 || quadratic < 0 || (constant == 0 && linear == 0 && quadratic == 0)) {
+    p3d::warnOnce("lightFalloff:range",
+                  "lightFalloff(" + std::to_string(constant) + ", " + std::to_string(linear) + ", " +
+                      std::to_string(quadratic) +
+                      "): the coefficients must be >= 0 and not all 0; using (1, 0, 0)");
+    f = {1, 0, 0};
+  }
+  ctx().state.currentFalloff = f;
+}
+
+void lightSpecular(float gray) { lightSpecular(gray, gray, gray); }
+void lightSpecular(float r, float g, float b) { ctx().state.currentLightSpecular = lightRgb(r, g, b); }

@@ -1,0 +1,42 @@
+// mesh.h - the shapes P3D draws, built exactly as Processing 4 builds them.
+//
+// Positions are for a unit shape (radius 1, or a 1x1x1 box); the draw call scales them.
+// Vertex order and triangle index order follow PGraphicsOpenGL.InGeometry.addSphere/addBox,
+// because the order decides gl_FrontFacing and so which side of the two-sided lighting a
+// pixel gets (see shared/spec/processing-p3d.md §5).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace p3d {
+
+struct Mesh {
+  uint64_t key = 0;                // identifies the mesh for GPU caching (kind + detail)
+  std::vector<float> positions;    // xyz per vertex (unit shape)
+  std::vector<float> normals;      // xyz per vertex (not renormalised, as in Processing)
+  std::vector<uint32_t> triangles; // 3 indices per triangle, Processing's order
+  std::vector<uint32_t> lines;     // 2 indices per stroke edge
+  bool closedConvex = false;       // true for sphere and box: back faces are hidden from outside
+  int vertexCount() const { return int(positions.size() / 3); }
+  int triangleCount() const { return int(triangles.size() / 3); }
+};
+
+// Processing's 720-entry sine/cosine tables (0.5 degree steps, float32), PGraphics static init.
+float sinLUT(int i);
+float cosLUT(int i);
+
+// The clamped detail Processing uses: ures >= 3, vres >= 2.
+struct SphereDetail {
+  int u = 30, v = 30;
+};
+SphereDetail clampSphereDetail(int ures, int vres);
+
+// The unit sphere for a (clamped) detail, cached: built once per detail and kept.
+const Mesh& sphereMesh(int ures, int vres);
+// Builds without caching (tests).
+Mesh buildSphereMesh(int ures, int vres);
+
+// The unit box (box(1)); box(w, h, d) scales it.
+const Mesh& boxMesh();
+
+}  // namespace p3d

@@ -1,0 +1,56 @@
+// renderer.h - the one interface between the Processing API layer and whatever draws.
+//
+// The API layer (runtime/api) turns calls such as sphere() into DrawCalls that carry a full
+// snapshot of what P3D would have captured at that moment: transform, material, lights.
+// A Renderer only draws them; it keeps no Processing state. The GL renderer lives in
+// runtime/render; tests use a recording renderer that just stores the calls.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh.h"
+#include "state.h"
+
+namespace p3d {
+
+struct DrawCall {
+  const Mesh* mesh = nullptr;
+  glm::mat4 modelview{1};   // object -> eye, including the shape's own scale (radius, box size)
+  glm::mat3 normalMatrix{1};
+  glm::mat4 projection{1};
+  Material material;
+  LightSet lights;          // lights.enabled == false: unlit (fill colour as is)
+  bool cullBackFaces = false;  // safe only when the eye cannot see the inside (see shapes.cpp)
+};
+
+// RGBA8, rows top to bottom.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+struct FrameCounters {
+  long triangles = 0, drawCalls = 0;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  // Start of a frame: depth (and stencil) cleared; colour cleared only when `clearColor`.
+  virtual void beginFrame(bool clearColor, glm::vec4 color) = 0;
+  // background(): clears colour and depth now.
+  virtual void clear(glm::vec4 color) = 0;
+  virtual void draw(const DrawCall& call) = 0;
+  // The picture so far, resolved from multisampling.
+  virtual bool readPixels(Image& out) = 0;
+  // End of a frame: resolve, then show it (window) or finish the GPU work (headless).
+  virtual void endFrame() = 0;
+  virtual int samples() const = 0;
+  virtual std::string description() const = 0;
+  FrameCounters counters;  // reset by the runtime at each frame start
+};
+
+}  // namespace p3d

@@ -1,0 +1,85 @@
+// state.h - everything P3D remembers between calls: style, material, lights, matrices.
+//
+// Pure CPU state with no GL, so tests can drive the Processing API against it directly.
+// The rules (which calls reset what, when values are captured) are Processing 4's, from
+// PGraphicsOpenGL: see shared/spec/processing-p3d.md §1-§3, §6 and §8.
+#pragma once
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace p3d {
+
+constexpr int kMaxLights = 8;  // PGL.MAX_LIGHTS
+
+// Processing stores material colours as 8-bit channels (PGraphics.colorCalc truncates):
+// quantize8 returns byte/255 for an input in 0..255 (clamped).
+float quantize8(float v);
+// Light colours are floats x/255 clamped to [0,1], not quantised.
+float lightChannel(float v);
+
+struct Material {
+  glm::vec4 fill{1, 1, 1, 1};  // k_d (and alpha)
+  glm::vec4 stroke{0, 0, 0, 1};
+  bool hasFill = true, hasStroke = true;
+  glm::vec3 ambient{1, 1, 1};          // k_a: follows fill until ambient() is called
+  glm::vec3 specular{125 / 255.0f, 125 / 255.0f, 125 / 255.0f};  // k_s, default 125
+  glm::vec3 emissive{0, 0, 0};         // k_e
+  float shininess = 1;                 // default 1: a very broad highlight
+  bool setAmbient = false;             // set forever by the first ambient() call
+};
+
+enum class LightKind { Ambient, Directional, Point, Spot };
+
+// One light, frozen in eye space at the moment it was declared.
+struct Light {
+  LightKind kind = LightKind::Ambient;
+  glm::vec4 position{0, 0, 0, 1};  // eye space; w = 0 for directional
+  glm::vec3 normal{0, 0, 0};       // eye-space unit direction (directional, spot)
+  glm::vec3 ambient{0}, diffuse{0}, specular{0};
+  glm::vec3 falloff{1, 0, 0};      // constant, linear, quadratic
+  float spotCos = 0, spotExp = 0;  // cos(cutoff) clamped to >= 0, concentration
+};
+
+struct LightSet {
+  bool enabled = false;
+  int count = 0;
+  std::array<Light, kMaxLights> light{};
+};
+
+struct State {
+  int width = 100, height = 100;
+  Material material;
+  LightSet lights;
+  glm::vec3 currentFalloff{1, 0, 0};
+  glm::vec3 currentLightSpecular{0, 0, 0};
+  glm::mat4 modelview{1}, camera{1}, projection{1};
+  bool orthographic = false;
+  std::vector<glm::mat4> matrixStack;
+  float cameraFov = 0, cameraZ = 0, cameraNear = 0, cameraFar = 0;
+  int sphereU = 0, sphereV = 0;  // 0 until first sphere(): then 30x30 (Processing's lazy default)
+  glm::vec4 backgroundColor{204 / 255.0f, 204 / 255.0f, 204 / 255.0f, 1};
+
+  // size(): the default camera and perspective for w x h (PGraphicsOpenGL.setSize).
+  void resize(int w, int h);
+  // beginDraw (setGLSettings): modelview = camera, lights off, falloff and lightSpecular reset.
+  void beginFrame();
+
+  void setCamera(glm::vec3 eye, glm::vec3 center, glm::vec3 up);
+  void setDefaultCamera();
+  void setPerspective(float fovy, float aspect, float zNear, float zFar);
+  void setDefaultPerspective();
+  void setOrtho(float l, float r, float b, float t, float n, float f);
+
+  // Adds a light (eye-space conversion uses the current modelview). Returns false when 8
+  // lights already exist (the caller reports it).
+  bool addLight(const Light& light);
+};
+
+// The normal matrix for a modelview M: the direction of (M^-1)^T, computed as the cofactor
+// matrix times sign(det M) so that it stays defined (rank-2 M, e.g. scale(1,1,0)) and keeps
+// Processing's orientation when det < 0. The shader normalises, so the scale does not matter.
+glm::mat3 normalMatrix(const glm::mat4& m);
+
+}  // namespace p3d

@@ -1,0 +1,105 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cstdlib>
+
+namespace p3d {
+
+namespace {
+bool toLong(const std::string& s, long& v) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  long x = std::strtol(s.c_str(), &end, 10);
+  if (errno || *end) return false;
+  v = x;
+  return true;
+}
+}  // namespace
+
+bool parseOptions(int argc, const char* const* argv, Options& o, std::string& error) {
+  for (int i = 1; i < argc; i++) {
+    std::string a = argv[i];
+    std::string value;
+    bool hasValue = false;
+    if (size_t eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      value = a.substr(eq + 1);
+      a = a.substr(0, eq);
+      hasValue = true;
+    }
+    auto need = [&](std::string& dst) {
+      if (hasValue) { dst = value; return true; }
+      if (i + 1 >= argc) { error = a + " needs a value"; return false; }
+      dst = argv[++i];
+      return true;
+    };
+    if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--headless") o.headless = true;
+    else if (a == "--stats") o.stats = true;
+    else if (a == "--counters") o.counters = true;
+    else if (a == "--frames") {
+      std::string v;
+      if (!need(v)) return false;
+      long n;
+      if (!toLong(v, n) || n < 1 || n > 100000000) {
+        error = "--frames needs a whole number from 1 to 100000000, got '" + v + "'";
+        return false;
+      }
+      o.frames = n;
+    } else if (a == "--mouse") {
+      std::string v;
+      if (!need(v)) return false;
+      size_t comma = v.find(',');
+      long x, y;
+      if (comma == std::string::npos || !toLong(v.substr(0, comma), x) || !toLong(v.substr(comma + 1), y) ||
+          std::labs(x) > 1000000 || std::labs(y) > 1000000) {
+        error = "--mouse needs X,Y (two whole numbers), got '" + v + "'";
+        return false;
+      }
+      o.hasMouse = true;
+      o.mouseX = int(x);
+      o.mouseY = int(y);
+    } else if (a == "--out") {
+      if (!need(o.out)) return false;
+      if (o.out.empty()) { error = "--out needs a file name"; return false; }
+    } else if (a == "--events") {
+      if (!need(o.events)) return false;
+      if (o.events.empty()) { error = "--events needs a file name"; return false; }
+    } else {
+      error = "unknown option '" + std::string(argv[i]) + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string usage(const std::string& name) {
+  return "usage: " + name + R"( [options]
+
+Runs the sketch in a window, or headless (OSMesa) when there is no display or with --headless.
+
+options:
+  --headless         render off-screen; no window (also the fallback without a display)
+  --frames N         run N frames of draw(), then exit (headless default: 60, or up to
+                     the last event of --events)
+  --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)
+  --out FILE.png     save the last frame; with #### in the name ('dir/f-####.png'),
+                     save every frame, #### replaced by frameCount
+                     (headless default: <sketch>.png in the current directory)
+  --events FILE      replay input, one event per line ('#' starts a comment):
+                       F mouse X Y | F press [LEFT|RIGHT|CENTER] | F release [...]
+                       F key C | F keydown C | F keyup C | F save PATH
+                     C is a character or UP DOWN LEFT RIGHT ENTER ESC TAB BACKSPACE
+                     DELETE SPACE SHIFT CONTROL ALT. An event at frame F arrives before
+                     the draw() in which frameCount == F; save writes after that draw().
+  --stats            print 'stats: frames=N startup_ms=S median_ms=M p90_ms=P' at exit
+  --counters         print triangles and draw calls of the last frame at exit
+  --help             this text
+
+Headless runs are deterministic: millis() advances exactly 1000/frameRate per frame.
+Exit codes: 0 success, 1 runtime failure (no GL context, unwritable output, a sketch
+error), 2 bad usage (the message names the flag or the events-file line).
+)";
+}
+
+}  // namespace p3d

@@ -1,0 +1,25 @@
+// options.h - the command line every sketch executable understands.
+#pragma once
+#include <string>
+
+namespace p3d {
+
+struct Options {
+  bool help = false;
+  bool headless = false;   // --headless: never open a window
+  long frames = -1;        // --frames N: draw() N times, then exit (-1: not given)
+  bool hasMouse = false;   // --mouse X,Y: the mouse position from the start
+  int mouseX = 0, mouseY = 0;
+  std::string out;         // --out FILE.png (last frame) or 'dir/f-####.png' (every frame)
+  std::string events;      // --events FILE
+  bool stats = false;      // --stats: one timing line at exit
+  bool counters = false;   // --counters: triangles and draw calls of the last frame
+};
+
+// Parses argv. On a usage error returns false and sets `error` to a one-line message that
+// names the flag.
+bool parseOptions(int argc, const char* const* argv, Options& o, std::string& error);
+
+std::string usage(const std::string& name);
+
+}  // namespace p3d

@@ -1,0 +1,228 @@
+// runner.cpp - main(): options, backend choice, and Processing's frame loop.
+//
+// Frame 0 runs setup(); every later frame delivers the queued input events (window events
+// and --events lines for that frame), then runs draw() and shows the result. This is
+// PApplet.handleDraw's order seen from the next frame: events are dequeued after one draw()
+// and before the next.
+
+// The sketch's callbacks are optional (weak) except draw(); the linker fills in null for any
+// the sketch leaves out. Declared before processing.h so the weak attribute sticks.
+__attribute__((weak)) void setup();
+__attribute__((weak)) void keyPressed();
+__attribute__((weak)) void keyReleased();
+__attribute__((weak)) void keyTyped();
+__attribute__((weak)) void mousePressed();
+__attribute__((weak)) void mouseReleased();
+__attribute__((weak)) void mouseMoved();
+__attribute__((weak)) void mouseDragged();
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../core/context.h"
+#include "../core/events_file.h"
+#include "../core/input.h"
+#include "../core/message.h"
+#include "../core/png_io.h"
+#include "../platform/platform.h"
+#include "../render/gl_renderer.h"
+#include "options.h"
+#include "processing.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const Clock::time_point gProcessStart = Clock::now();  // static init: just after exec + loading
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+std::string baseName(const char* argv0) {
+  std::string s = argv0 ? argv0 : "sketch";
+  size_t slash = s.find_last_of('/');
+  return slash == std::string::npos ? s : s.substr(slash + 1);
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  size_t i = size_t(p * double(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+// Runs a sketch callback; an exception ends the sketch with a message (exit code 1).
+bool guarded(const char* what, void (*fn)(), const std::string& name) {
+  if (!fn) return true;
+  try {
+    fn();
+    return true;
+  } catch (const std::exception& e) {
+    p3d::notice(name + ": " + what + "() threw an exception: " + e.what() + "; stopping");
+  } catch (...) {
+    p3d::notice(name + ": " + what + "() threw an exception; stopping");
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace p3d;
+  const std::string name = baseName(argc > 0 ? argv[0] : nullptr);
+
+  Options opt;
+  std::string error;
+  if (!parseOptions(argc, argv, opt, error)) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", name.c_str(), error.c_str(), name.c_str());
+    return 2;
+  }
+  if (opt.help) {
+    std::fputs(usage(name).c_str(), stdout);
+    return 0;
+  }
+  std::vector<ScheduledEvent> events;
+  if (!opt.events.empty() && !loadEvents(opt.events, events, error)) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), error.c_str());
+    return 2;
+  }
+
+  // Backend: a window unless --headless or no display works (then one notice).
+  std::unique_ptr<Platform> platform;
+  bool headless = opt.headless;
+  if (!headless) {
+    std::string why;
+    platform = createWindowPlatform(why);
+    if (!platform) {
+      headless = true;
+      notice(name + ": " + why + "; running headless");
+    }
+  }
+  if (headless) platform = createHeadlessPlatform();
+
+  long frames = opt.frames;
+  if (headless && frames < 0) frames = events.empty() ? 60 : std::max(1L, events.back().frame);
+  std::string out = opt.out;
+  if (headless && out.empty()) out = name + ".png";
+  const bool outEveryFrame = out.find('#') != std::string::npos;
+
+  Context& c = ctx();
+  c.sketchName = name;
+  c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
+                 mousePressed, mouseReleased, mouseMoved, mouseDragged};
+  c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
+    std::string err;
+    if (!platform->open(w, h, name, err)) {
+      if (!platform->isWindow()) {
+        notice(name + ": " + err);
+        return nullptr;
+      }
+      notice(name + ": " + err + "; running headless");
+      headless = true;
+      platform = createHeadlessPlatform();
+      if (!platform->open(w, h, name, err)) {
+        notice(name + ": " + err);
+        return nullptr;
+      }
+    }
+    auto r = createGLRenderer(*platform, w, h, samples, err);
+    if (!r) notice(name + ": " + err);
+    return r;
+  };
+  double virtualMs = 0;  // headless clock: exactly 1000/frameRate per frame
+  c.millisSource = [&]() -> int {
+    return headless ? int(virtualMs) : int(msSince(gProcessStart));
+  };
+
+  if (opt.hasMouse) setInitialMouse(opt.mouseX, opt.mouseY);
+
+  // Frame 0: setup().
+  frameCount = 0;
+  bool failed = !guarded("setup", c.callbacks.setup, name);
+  c.openIfNeeded();
+  if (!failed) c.endFrame();
+
+  std::vector<double> frameMs;
+  double startupMs = -1;
+  bool saveFailed = false;
+  size_t nextEvent = 0;
+  std::vector<InputEvent> queue;
+  std::vector<std::string> saves;
+  FrameCounters lastCounters;
+  auto saveTo = [&](const std::string& pattern) {
+    Image img;
+    std::string path = insertFrame(pattern, frameCount), err;
+    if (!c.renderer->readPixels(img) || !writePng(path, img, err)) {
+      notice(name + ": " + (err.empty() ? "cannot read the frame back" : err));
+      saveFailed = true;
+    }
+  };
+
+  for (long tick = 1; !failed; tick++) {
+    Clock::time_point frameStart = Clock::now();
+    queue.clear();
+    platform->poll(queue);
+    saves.clear();
+    while (nextEvent < events.size() && events[nextEvent].frame <= tick) {
+      const InputEvent& e = events[nextEvent++].event;
+      if (e.type == EventType::Save) saves.push_back(e.path);
+      else queue.push_back(e);
+    }
+    for (InputEvent& e : queue) {
+      if (e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;  // scripted press: at the mouse
+      deliver(e);
+      if (c.exitRequested) break;
+    }
+    if (c.exitRequested || platform->closeRequested()) break;
+
+    bool drawNow = c.looping || c.redrawRequested;
+    c.redrawRequested = false;
+    if (drawNow) {
+      frameCount++;
+      Clock::time_point t0 = Clock::now();
+      beforeDraw();
+      c.beginFrame();
+      failed = !guarded("draw", c.callbacks.draw, name);
+      if (failed) break;
+      lastCounters = c.renderer->counters;
+      c.endFrame();
+      afterDraw();
+      frameMs.push_back(msSince(t0));
+      if (startupMs < 0) startupMs = msSince(gProcessStart);
+      for (const std::string& p : saves) saveTo(p);
+      if (outEveryFrame) saveTo(out);
+    }
+
+    double periodMs = 1000.0 / c.targetFps;
+    if (headless) {
+      virtualMs += periodMs;
+      c.frameTimeAvg = 0.95 * c.frameTimeAvg + 0.05 * (periodMs / 1000.0);
+    } else {
+      double spent = msSince(frameStart);
+      if (spent < periodMs) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(periodMs - spent));
+      c.frameTimeAvg = 0.95 * c.frameTimeAvg + 0.05 * (msSince(frameStart) / 1000.0);
+    }
+    if (c.exitRequested) break;
+    if (frames > 0 && tick >= frames) break;
+  }
+
+  if (!failed && !out.empty() && !outEveryFrame) {
+    saveTo(out);
+    if (!saveFailed) notice(name + ": wrote " + out);
+  }
+  if (opt.stats)
+    std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
+                startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+  if (opt.counters && c.renderer)
+    std::printf("counters: triangles=%ld draw_calls=%ld renderer=\"%s\"\n", lastCounters.triangles,
+                lastCounters.drawCalls, c.renderer->description().c_str());
+  std::fflush(stdout);
+  c.renderer.reset();
+  platform.reset();
+  return (failed || saveFailed) ? 1 : 0;
+}

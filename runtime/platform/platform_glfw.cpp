@@ -1,0 +1,169 @@
+// platform_glfw.cpp - window backend (GLFW 3.3).
+//
+// Implemented features
+//  [X] GL 3.3 core context in a window titled with the sketch name
+//  [X] mouse move/drag/press/release in sketch pixels (window resizes and high-DPI scaling
+//      are undone, so mouseX/mouseY stay in size() units)
+//  [X] keys as Processing reports them: key = character or CODED, keyCode = java.awt code;
+//      auto-repeat dropped; the character comes from GLFW's char callback (shift, layout)
+//  [X] the close button ends the sketch
+//  [ ] pacing (the runner sleeps to frameRate(); swap interval is 0)
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+
+#include "../include/processing.h"
+#include "platform.h"
+
+namespace p3d {
+
+namespace {
+
+// GLFW key -> (key, keyCode) for keys that are not plain characters.
+bool namedKey(int k, int& key, int& code) {
+  switch (k) {
+    case GLFW_KEY_UP: key = CODED; code = UP; return true;
+    case GLFW_KEY_DOWN: key = CODED; code = DOWN; return true;
+    case GLFW_KEY_LEFT: key = CODED; code = LEFT; return true;
+    case GLFW_KEY_RIGHT: key = CODED; code = RIGHT; return true;
+    case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: key = CODED; code = SHIFT; return true;
+    case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: key = CODED; code = CONTROL; return true;
+    case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT: key = CODED; code = ALT; return true;
+    case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: key = ENTER; code = ENTER; return true;
+    case GLFW_KEY_ESCAPE: key = ESC; code = ESC; return true;
+    case GLFW_KEY_TAB: key = TAB; code = TAB; return true;
+    case GLFW_KEY_BACKSPACE: key = BACKSPACE; code = BACKSPACE; return true;
+    case GLFW_KEY_DELETE: key = DELETE; code = DELETE; return true;
+    default: return false;
+  }
+}
+
+class GlfwPlatform final : public Platform {
+ public:
+  ~GlfwPlatform() override {
+    if (window_) glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  std::string name() const override { return "window (GLFW)"; }
+
+  bool open(int w, int h, const std::string& title, std::string& error) override {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // we multisample in our own framebuffer
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    window_ = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
+    if (!window_) {
+      error = "GLFW could not open a " + std::to_string(w) + "x" + std::to_string(h) +
+              " window with an OpenGL 3.3 core context";
+      return false;
+    }
+    sketchW_ = w;
+    sketchH_ = h;
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(0);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* win, double x, double y) {
+      self(win)->pushMouse(EventType::MouseMove, x, y, 0);
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* win, int button, int action, int) {
+      int b = button == GLFW_MOUSE_BUTTON_RIGHT ? RIGHT : button == GLFW_MOUSE_BUTTON_MIDDLE ? CENTER : LEFT;
+      double x, y;
+      glfwGetCursorPos(win, &x, &y);
+      self(win)->pushMouse(action == GLFW_PRESS ? EventType::MousePress : EventType::MouseRelease, x, y, b);
+    });
+    glfwSetKeyCallback(window_, [](GLFWwindow* win, int k, int, int action, int) {
+      self(win)->onKey(k, action);
+    });
+    glfwSetCharCallback(window_, [](GLFWwindow* win, unsigned int cp) { self(win)->onChar(cp); });
+    return true;
+  }
+
+  GetProcAddress procAddress() const override { return &glfwGetProcAddress; }
+  bool isWindow() const override { return true; }
+
+  void poll(std::vector<InputEvent>& out) override {
+    glfwPollEvents();
+    out.insert(out.end(), pending_.begin(), pending_.end());
+    pending_.clear();
+  }
+  bool closeRequested() const override { return glfwWindowShouldClose(window_); }
+  void framebufferSize(int& w, int& h) const override { glfwGetFramebufferSize(window_, &w, &h); }
+  void swap() override { glfwSwapBuffers(window_); }
+  void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+
+ private:
+  static GlfwPlatform* self(GLFWwindow* w) { return static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w)); }
+
+  void pushMouse(EventType type, double x, double y, int button) {
+    // Cursor positions are in screen coordinates of the window; scale them to sketch pixels
+    // so that a resized or high-DPI window still reports size() units.
+    int ww = 1, wh = 1;
+    glfwGetWindowSize(window_, &ww, &wh);
+    InputEvent e;
+    e.type = type;
+    e.x = int(x * sketchW_ / (ww > 0 ? ww : 1));
+    e.y = int(y * sketchH_ / (wh > 0 ? wh : 1));
+    e.button = button;
+    pending_.push_back(e);
+  }
+
+  void onKey(int k, int action) {
+    if (action == GLFW_REPEAT) return;  // Processing drops auto-repeat
+    InputEvent e;
+    e.type = action == GLFW_PRESS ? EventType::KeyDown : EventType::KeyUp;
+    if (!namedKey(k, e.key, e.keyCode)) {
+      if (k < 32 || k > 126) {  // keys without a java.awt meaning here (F1, keypad...)
+        if (k == GLFW_KEY_UNKNOWN) return;
+        e.key = CODED;
+        e.keyCode = k;
+      } else {
+        // A printable key: keyCode is the VK code (upper-case ASCII for letters and digits);
+        // the character itself arrives in onChar() right after this, within the same poll.
+        e.keyCode = k;
+        e.key = (k >= 'A' && k <= 'Z') ? k - 'A' + 'a' : k;
+        if (action == GLFW_PRESS) awaitingChar_ = int(pending_.size());
+      }
+    }
+    if (action == GLFW_PRESS) heldChar_[k & 511] = e.key;
+    else if (k >= 32 && k <= 126) e.key = heldChar_[k & 511];  // release reports the same char
+    pending_.push_back(e);
+  }
+
+  void onChar(unsigned int cp) {
+    if (awaitingChar_ >= 0 && awaitingChar_ < int(pending_.size()) && cp < 0xFFFF) {
+      InputEvent& e = pending_[size_t(awaitingChar_)];
+      e.key = int(cp);
+      heldChar_[e.keyCode & 511] = int(cp);
+    }
+    awaitingChar_ = -1;
+  }
+
+  GLFWwindow* window_ = nullptr;
+  int sketchW_ = 0, sketchH_ = 0;
+  std::vector<InputEvent> pending_;
+  int awaitingChar_ = -1;
+  int heldChar_[512] = {};
+};
+
+}  // namespace
+
+std::unique_ptr<Platform> createWindowPlatform(std::string& why) {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  if ((!x11 || !*x11) && (!wl || !*wl)) {
+    why = "no display (DISPLAY is not set)";
+    return nullptr;
+  }
+  if (!glfwInit()) {
+    const char* desc = nullptr;
+    glfwGetError(&desc);
+    why = std::string("GLFW cannot use the display") + (desc ? std::string(": ") + desc : "");
+    return nullptr;
+  }
+  return std::make_unique<GlfwPlatform>();
+}
+
+}  // namespace p3d

@@ -1,0 +1,248 @@
+// gl_renderer.cpp - draws DrawCalls with OpenGL 3.3 core, the way P3D's shaders do.
+//
+// Frame flow: everything is drawn into our own framebuffer (multisampled when smooth() is
+// on), which persists between frames exactly like P3D's back buffer: without background()
+// the previous frame stays underneath. At the end of a frame it is resolved into a plain
+// RGBA8 framebuffer, which is read back (PNG) and, in a window, copied to the screen.
+// Window and headless runs therefore produce the same pixels.
+#include "gl_renderer.h"
+
+#include <glad/gl.h>
+
+#include <cstdio>
+#include <cstring>
+#include <unordered_map>
+
+#include "../core/message.h"
+#include "shader_cache.h"
+
+namespace p3d {
+
+namespace {
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, triIbo = 0, lineVao = 0, lineIbo = 0;
+  GLsizei triIndices = 0, lineIndices = 0;
+};
+
+class GLRenderer final : public Renderer {
+ public:
+  GLRenderer(Platform& p) : platform_(p) {}
+  ~GLRenderer() override {
+    for (auto& [k, m] : meshes_) {
+      GLuint bufs[] = {m.vbo, m.triIbo, m.lineIbo};
+      glDeleteBuffers(3, bufs);
+      GLuint vaos[] = {m.vao, m.lineVao};
+      glDeleteVertexArrays(2, vaos);
+    }
+    GLuint fbos[] = {drawFbo_, resolveFbo_};
+    glDeleteFramebuffers(2, fbos);
+    GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
+    glDeleteRenderbuffers(3, rbs);
+  }
+
+  bool init(int w, int h, int samples, std::string& error) {
+    w_ = w;
+    h_ = h;
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples > maxSamples) samples = maxSamples;
+    multisampled_ = samples > 1;
+
+    glGenRenderbuffers(1, &resolveColor_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glGenFramebuffers(1, &resolveFbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor_);
+
+    if (multisampled_) {
+      glGenRenderbuffers(1, &drawColor_);
+      glBindRenderbuffer(GL_RENDERBUFFER, drawColor_);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+      glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
+      glGenFramebuffers(1, &drawFbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor_);
+    } else {
+      samples_ = 1;
+      drawFbo_ = resolveFbo_;  // draw straight into the single-sample buffer
+    }
+    glGenRenderbuffers(1, &drawDepth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, drawDepth_);
+    if (multisampled_) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, w, h);
+    else glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, drawDepth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      error = "the " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer is not complete";
+      return false;
+    }
+    if (!shaders_.init(error)) return false;
+    return true;
+  }
+
+  void beginFrame(bool clearColor, glm::vec4 color) override {
+    // PGraphicsOpenGL.setGLSettings: depth test LEQUAL, BLEND, front faces clockwise on screen
+    // (GL window y is up and P3D flips y in the projection), no culling.
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    glViewport(0, 0, w_, h_);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
+    glFrontFace(GL_CW);
+    glDisable(GL_CULL_FACE);
+    if (multisampled_) glEnable(GL_MULTISAMPLE);
+    if (clearColor) {
+      clear(color);
+    } else {
+      glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    }
+  }
+
+  void clear(glm::vec4 c) override {
+    glClearColor(c.r, c.g, c.b, c.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  }
+
+  void draw(const DrawCall& dc) override {
+    const GpuMesh& gm = upload(*dc.mesh);
+    const Material& m = dc.material;
+    counters.drawCalls++;
+    if (m.hasFill && gm.triIndices > 0) {
+      const Program& prog = shaders_.fill(dc);
+      glUseProgram(prog.id);
+      prog.setCommon(dc);
+      if (dc.cullBackFaces) glEnable(GL_CULL_FACE), glCullFace(GL_BACK);
+      glBindVertexArray(gm.vao);
+      glDrawElements(GL_TRIANGLES, gm.triIndices, GL_UNSIGNED_INT, nullptr);
+      if (dc.cullBackFaces) glDisable(GL_CULL_FACE);
+      counters.triangles += gm.triIndices / 3;
+    }
+    if (m.hasStroke && gm.lineIndices > 0) {
+      const Program& prog = shaders_.line();
+      glUseProgram(prog.id);
+      prog.setLine(dc);
+      glBindVertexArray(gm.lineVao);
+      glDrawElements(GL_LINES, gm.lineIndices, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  bool readPixels(Image& out) override {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    out.width = w_;
+    out.height = h_;
+    out.rgba.resize(size_t(w_) * h_ * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    // GL rows are bottom-up; images are top-down.
+    const size_t row = size_t(w_) * 4;
+    std::vector<uint8_t> tmp(row);
+    for (int y = 0; y < h_ / 2; y++) {
+      uint8_t* a = &out.rgba[size_t(y) * row];
+      uint8_t* b = &out.rgba[size_t(h_ - 1 - y) * row];
+      std::memcpy(tmp.data(), a, row);
+      std::memcpy(a, b, row);
+      std::memcpy(b, tmp.data(), row);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    return glGetError() == GL_NO_ERROR;
+  }
+
+  void endFrame() override {
+    if (platform_.isWindow()) {
+      resolve();
+      int fw = 0, fh = 0;
+      platform_.framebufferSize(fw, fh);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glBlitFramebuffer(0, 0, w_, h_, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT,
+                        (fw == w_ && fh == h_) ? GL_NEAREST : GL_LINEAR);
+      platform_.swap();
+      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    } else {
+      glFinish();  // llvmpipe renders at flush: finish so a frame's time is its real cost
+    }
+  }
+
+  int samples() const override { return samples_; }
+  std::string description() const override {
+    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return std::string(r ? r : "unknown GL") + ", " + std::to_string(samples_) + "x MSAA";
+  }
+
+ private:
+  void resolve() {
+    if (!multisampled_) return;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  }
+
+  // Meshes go to the GPU once and stay there (keyed by kind and detail).
+  const GpuMesh& upload(const Mesh& mesh) {
+    auto it = meshes_.find(mesh.key);
+    if (it != meshes_.end()) return it->second;
+    GpuMesh g;
+    const size_t n = mesh.positions.size() * sizeof(float);
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(2 * n), nullptr, GL_STATIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n), mesh.positions.data());
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(n), GLsizeiptr(n), mesh.normals.data());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(n));
+    glGenBuffers(1, &g.triIbo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.triIbo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * 4), mesh.triangles.data(), GL_STATIC_DRAW);
+    g.triIndices = GLsizei(mesh.triangles.size());
+
+    glGenVertexArrays(1, &g.lineVao);
+    glBindVertexArray(g.lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glGenBuffers(1, &g.lineIbo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.lineIbo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.lines.size() * 4), mesh.lines.data(), GL_STATIC_DRAW);
+    g.lineIndices = GLsizei(mesh.lines.size());
+    glBindVertexArray(0);
+    return meshes_.emplace(mesh.key, g).first->second;
+  }
+
+  Platform& platform_;
+  int w_ = 0, h_ = 0;
+  GLint samples_ = 1;
+  bool multisampled_ = false;
+  GLuint drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
+  std::unordered_map<uint64_t, GpuMesh> meshes_;
+  ShaderCache shaders_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> createGLRenderer(Platform& platform, int width, int height, int samples,
+                                           std::string& error) {
+  int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(platform.procAddress()));
+  if (!version) {
+    error = "could not load the OpenGL functions";
+    return nullptr;
+  }
+  if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
+    error = "OpenGL 3.3 is needed, the context has " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+            std::to_string(GLAD_VERSION_MINOR(version));
+    return nullptr;
+  }
+  auto r = std::make_unique<GLRenderer>(platform);
+  if (!r->init(width, height, samples, error)) return nullptr;
+  return r;
+}
+
+}  // namespace p3d

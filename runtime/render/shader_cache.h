@@ -1,0 +1,46 @@
+// shader_cache.h - specialised shader programs, compiled on first use and kept.
+//
+// Model only what a scene needs: the lit vertex shader is generated per combination of
+// lights in use (kind, and which of ambient / diffuse / specular / falloff / spot each can
+// produce with the current material) and of one- or two-sided lighting. A scene with one
+// directional light and no specular runs a shader with exactly one Lambert term.
+#pragma once
+#include <glad/gl.h>
+
+#include <string>
+#include <unordered_map>
+
+#include "../core/renderer.h"
+
+namespace p3d {
+
+struct Program {
+  GLuint id = 0;
+  GLint modelview = -1, projection = -1, normalMatrix = -1;
+  GLint kd = -1, ka = -1, ks = -1, ke = -1, shininess = -1;
+  GLint lightPosition[kMaxLights], lightNormal[kMaxLights], lightAmbient[kMaxLights],
+      lightDiffuse[kMaxLights], lightSpecular[kMaxLights], lightFalloff[kMaxLights],
+      lightSpot[kMaxLights];
+  GLint displacement = -1, strokeColor = -1;
+  void setCommon(const DrawCall& dc) const;  // transforms, material, lights
+  void setLine(const DrawCall& dc) const;    // transforms, stroke colour
+};
+
+// The variant a draw call needs, as a readable key such as "lit 2s D:ds A:a".
+std::string variantKey(const DrawCall& dc);
+// The generated GLSL for a key's light blocks (exposed for tests and curious students).
+std::string lightBlocks(const DrawCall& dc);
+
+class ShaderCache {
+ public:
+  bool init(std::string& error);
+  const Program& fill(const DrawCall& dc);
+  const Program& line() const { return line_; }
+  int variants() const { return int(fill_.size()); }
+
+ private:
+  std::unordered_map<std::string, Program> fill_;
+  Program line_;
+};
+
+}  // namespace p3d
