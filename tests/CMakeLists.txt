@@ -1,3 +1,16 @@
 # Tests: unit tests (gtest, no GL), pixel tests against an independent double-precision
-# reference, command-line tests, and real-window tests under Xvfb.
+# reference, command-line tests, and real-window tests under Xvfb. Every test executable
+# lands in build/bin/ too.
 find_package(GTest REQUIRED)
+
+# Small sketches that exist only to be driven by tests (e.g. an input logger).
+p3d_add_sketches(${CMAKE_CURRENT_SOURCE_DIR}/sketches)
+
+# The chapter sketches the end-to-end tests run.
+set(P3D_CHAPTER_SKETCHES ambient specular shininess emissive)
+
+add_subdirectory(unit)
+add_subdirectory(cli)
+add_subdirectory(pixels)
+add_subdirectory(window)
+add_subdirectory(bench)

@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
   bool failed = !guarded("setup", c.callbacks.setup, name);
   c.openIfNeeded();
   if (!failed) c.endFrame();
+  virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;
   double startupMs = -1;

@@ -1,0 +1,7 @@
+# Command-line tests: the flags, exit codes and event timing every sketch executable has.
+foreach(probe timing_probe throws_in_draw)
+  add_executable(${probe} ${probe}.cpp)
+  target_link_libraries(${probe} PRIVATE p3d)
+endforeach()
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli PROPERTIES TIMEOUT 120)

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Command-line contract of every sketch executable: flags, exit codes, events timing,
+# deterministic headless output, atomic PNGs. Usage: test_cli.sh BIN_DIR
+set -u
+bin=$(cd "$1" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0; passes=0
+ok()   { passes=$((passes+1)); echo "ok   - $1"; }
+bad()  { fails=$((fails+1)); echo "FAIL - $1"; }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+
+cd "$tmp"
+unset DISPLAY WAYLAND_DISPLAY
+
+# --help lists the flags and exits 0
+out=$("$bin/shininess" --help); rc=$?
+check "--help exits 0" '[ $rc -eq 0 ]'
+for f in --headless --frames --mouse --out --events --stats; do
+  check "--help lists $f" 'grep -q -- "$f" <<<"$out"'
+done
+
+# bad usage: exit 2, one line naming the flag
+err=$("$bin/shininess" --frames abc 2>&1 >/dev/null); rc=$?
+check "bad --frames exits 2" '[ $rc -eq 2 ]'
+check "bad --frames message names the flag, one line" '[ "$(wc -l <<<"$err")" -eq 1 ] && grep -q -- "--frames" <<<"$err"'
+err=$("$bin/shininess" --mouse 5 2>&1 >/dev/null); rc=$?
+check "bad --mouse exits 2 naming it" '[ $rc -eq 2 ] && grep -q -- "--mouse" <<<"$err"'
+err=$("$bin/shininess" --wat 2>&1 >/dev/null); rc=$?
+check "unknown flag exits 2" '[ $rc -eq 2 ] && grep -q -- "--wat" <<<"$err"'
+printf '1 mouse 3 4\n# fine\n2 jump\n' > bad.events
+err=$("$bin/shininess" --headless --events bad.events 2>&1 >/dev/null); rc=$?
+check "bad events line exits 2 naming file:line" '[ $rc -eq 2 ] && grep -q "bad.events:3:" <<<"$err"'
+err=$("$bin/shininess" --headless --events missing.events 2>&1 >/dev/null); rc=$?
+check "missing events file exits 2" '[ $rc -eq 2 ] && grep -q "missing.events" <<<"$err"'
+
+# no display: one notice, headless, <name>.png in the current directory
+err=$("$bin/shininess" --frames 1 2>&1 >/dev/null); rc=$?
+check "no display falls back to headless (exit 0)" '[ $rc -eq 0 ] && [ -s shininess.png ]'
+check "fallback notice printed once" '[ "$(grep -c "running headless" <<<"$err")" -eq 1 ]'
+check "says where the PNG went" 'grep -q "wrote shininess.png" <<<"$err"'
+check "PNG is 400x300" 'file shininess.png | grep -q "400 x 300"'
+
+# unwritable output: exit 1, nothing half written
+err=$("$bin/shininess" --headless --frames 1 --out /nonexistent/dir/x.png 2>&1 >/dev/null); rc=$?
+check "unwritable --out exits 1 with a message" '[ $rc -eq 1 ] && grep -q "/nonexistent/dir/x.png" <<<"$err"'
+check "no temporary files left behind" '[ -z "$(ls -A | grep tmp)" ]'
+
+# deterministic: the same run twice gives the same bytes
+"$bin/specular" --headless --frames 2 --mouse 250,120 --out a.png 2>/dev/null
+"$bin/specular" --headless --frames 2 --mouse 250,120 --out b.png 2>/dev/null
+check "headless output is deterministic" 'cmp -s a.png b.png'
+"$bin/specular" --headless --frames 2 --mouse 20,120 --out c.png 2>/dev/null
+check "--mouse changes the picture" '[ -s a.png ] && [ -s c.png ] && ! cmp -s a.png c.png'
+
+# every frame with ####
+mkdir -p seq && "$bin/emissive" --headless --frames 3 --out 'seq/f-####.png' 2>/dev/null
+check "#### saves every frame" '[ -s seq/f-0001.png ] && [ -s seq/f-0002.png ] && [ -s seq/f-0003.png ] && [ ! -e seq/f-0004.png ]'
+
+# --stats line
+out=$("$bin/emissive" --headless --frames 5 --stats 2>/dev/null); rc=$?
+check "--stats prints the contract line" 'grep -Eq "^stats: frames=5 startup_ms=[0-9.]+ median_ms=[0-9.]+ p90_ms=[0-9.]+$" <<<"$out"'
+
+# event timing, pmouse, millis (timing_probe prints what each draw sees)
+cat > t.events <<'EOT'
+2 mouse 10 5
+2 mouse 20 5
+3 press
+4 key x
+6 save late.png
+EOT
+out=$("$bin/timing_probe" --headless --events t.events 2>/dev/null); rc=$?
+check "events run exits 0" '[ $rc -eq 0 ]'
+check "setup sees frameCount 0 and millis 0" 'grep -q "^setup frameCount=0 millis=0" <<<"$out"'
+check "draw 1 sees no events yet" 'grep -q "^draw frameCount=1 millis=16 mouseX=0 mouseY=0 pmouseX=0" <<<"$out"'
+check "events at frame 2 arrive before draw 2; pmouse does not jump" 'grep -q "^draw frameCount=2 millis=33 mouseX=20 mouseY=5 pmouseX=10" <<<"$out"'
+check "draw 3 sees the press and pmouse = previous draw" 'grep -q "^draw frameCount=3 millis=50 mouseX=20 mouseY=5 pmouseX=20 pressed=1" <<<"$out"'
+check "press delivered before draw 3" 'grep -q "^mousePressed button=37 x=20 frameCount=2" <<<"$out"'
+check "key delivered before draw 4" 'grep -q "^keyPressed key=120 keyCode=88 frameCount=3" <<<"$out"'
+check "frameRate(30) makes millis advance by 33.3 per frame" 'grep -q "^draw frameCount=4 millis=83 " <<<"$out" && grep -q "^draw frameCount=5 millis=116 " <<<"$out"'
+check "headless run lasts until the last event" '[ "$(grep -c "^draw" <<<"$out")" -eq 6 ] && [ -s late.png ]'
+
+out=$(printf '3 key ESC\n' > esc.events; "$bin/timing_probe" --headless --frames 100 --events esc.events 2>/dev/null); rc=$?
+check "ESC ends the sketch before the next draw, exit 0" '[ $rc -eq 0 ] && [ "$(grep -c "^draw" <<<"$out")" -eq 2 ]'
+
+err=$("$bin/throws_in_draw" --headless --frames 5 2>&1 >/dev/null); rc=$?
+check "an exception in draw() exits 1 with a message" '[ $rc -eq 1 ] && grep -q "draw() threw an exception: index 7 out of bounds" <<<"$err"'
+
+echo "cli: $passes passed, $fails failed"
+[ $fails -eq 0 ]

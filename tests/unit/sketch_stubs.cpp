@@ -1,0 +1,2 @@
+// The unit tests link the API layer without a sketch; nothing calls these.
+void draw() {}
