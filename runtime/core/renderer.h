@@ -24,6 +24,7 @@ struct DrawCall {
   Material material;
   LightSet lights;          // lights.enabled == false: unlit (fill colour as is)
   bool cullBackFaces = false;  // safe only when the eye cannot see the inside (see shapes.cpp)
+  bool allTerms = false;       // evaluate every term of every light, as Processing's one shader
 };
 
 // RGBA8, rows top to bottom.

@@ -19,6 +19,7 @@ __attribute__((weak)) void mouseDragged();
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <thread>
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
 
   Context& c = ctx();
   c.sketchName = name;
+  if (const char* plain = std::getenv("P3D_PLAIN")) c.specialise = std::string(plain) != "1";
   c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
                  mousePressed, mouseReleased, mouseMoved, mouseDragged};
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {

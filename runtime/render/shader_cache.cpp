@@ -20,7 +20,7 @@ struct SlotTerms {
   bool ambient = false, diffuse = false, specular = false, falloff = false;
 };
 
-SlotTerms terms(const Light& l, const Material& m) {
+SlotTerms terms(const Light& l, const Material& m, bool all) {
   SlotTerms t;
   switch (l.kind) {
     case LightKind::Ambient: t.kind = 'A'; break;
@@ -32,6 +32,7 @@ SlotTerms terms(const Light& l, const Material& m) {
   t.diffuse = positive(l.diffuse) && positive(glm::vec3(m.fill));
   t.specular = positive(l.specular) && positive(m.specular);
   t.falloff = t.kind != 'D' && l.falloff != glm::vec3(1, 0, 0);
+  if (all) t.ambient = t.diffuse = t.specular = t.falloff = true;
   return t;
 }
 
@@ -126,8 +127,9 @@ const char* kHeader = "#version 330 core\n";
 std::string variantKey(const DrawCall& dc) {
   if (!dc.lights.enabled) return "unlit";
   std::string key = dc.cullBackFaces ? "lit 1s" : "lit 2s";
+  if (dc.allTerms) key += " all";
   for (int i = 0; i < dc.lights.count; i++) {
-    SlotTerms t = terms(dc.lights.light[size_t(i)], dc.material);
+    SlotTerms t = terms(dc.lights.light[size_t(i)], dc.material, dc.allTerms);
     if (!t.ambient && !t.diffuse && !t.specular) continue;
     key += " " + std::to_string(i) + t.kind + ":";
     if (t.ambient) key += 'a';
@@ -140,7 +142,7 @@ std::string variantKey(const DrawCall& dc) {
 
 std::string lightBlocks(const DrawCall& dc) {
   std::string code;
-  for (int i = 0; i < dc.lights.count; i++) code += slotCode(i, terms(dc.lights.light[size_t(i)], dc.material));
+  for (int i = 0; i < dc.lights.count; i++) code += slotCode(i, terms(dc.lights.light[size_t(i)], dc.material, dc.allTerms));
   return code;
 }
 
