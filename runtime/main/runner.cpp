@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
     }
     if (c.exitRequested || platform->closeRequested()) break;
 
-    bool drawNow = c.looping || c.redrawRequested;
+    // Processing always runs the first draw(), even after noLoop() in setup().
+    bool drawNow = c.looping || c.redrawRequested || frameCount == 0;
     c.redrawRequested = false;
     if (drawNow) {
       frameCount++;

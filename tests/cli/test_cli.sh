@@ -39,7 +39,8 @@ err=$("$bin/shininess" --frames 1 2>&1 >/dev/null); rc=$?
 check "no display falls back to headless (exit 0)" '[ $rc -eq 0 ] && [ -s shininess.png ]'
 check "fallback notice printed once" '[ "$(grep -c "running headless" <<<"$err")" -eq 1 ]'
 check "says where the PNG went" 'grep -q "wrote shininess.png" <<<"$err"'
-check "PNG is 400x300" 'file shininess.png | grep -q "400 x 300"'
+# PNG IHDR: width and height are big-endian 32-bit at byte 16 and 20
+check "PNG is 400x300" '[ "$(od -An -tu1 -j16 -N8 shininess.png | tr -s " ")" = " 0 0 1 144 0 0 1 44" ]'
 
 # unwritable output: exit 1, nothing half written
 err=$("$bin/shininess" --headless --frames 1 --out /nonexistent/dir/x.png 2>&1 >/dev/null); rc=$?
@@ -79,6 +80,12 @@ check "press delivered before draw 3" 'grep -q "^mousePressed button=37 x=20 fra
 check "key delivered before draw 4" 'grep -q "^keyPressed key=120 keyCode=88 frameCount=3" <<<"$out"'
 check "frameRate(30) makes millis advance by 33.3 per frame" 'grep -q "^draw frameCount=4 millis=83 " <<<"$out" && grep -q "^draw frameCount=5 millis=116 " <<<"$out"'
 check "headless run lasts until the last event" '[ "$(grep -c "^draw" <<<"$out")" -eq 6 ] && [ -s late.png ]'
+
+check "saveFrame() in draw writes probe-02.png" '[ -s probe-02.png ]'
+
+printf '2 key n\n5 key r\n8 key g\n' > loop.events
+out=$("$bin/timing_probe" --headless --frames 10 --events loop.events 2>/dev/null)
+check "noLoop stops draw, redraw draws once, loop resumes" '[ "$(grep "^draw" <<<"$out" | sed "s/ millis.*//" | tr "\n" " ")" = "draw frameCount=1 draw frameCount=2 draw frameCount=3 draw frameCount=4 draw frameCount=5 " ]'
 
 out=$(printf '3 key ESC\n' > esc.events; "$bin/timing_probe" --headless --frames 100 --events esc.events 2>/dev/null); rc=$?
 check "ESC ends the sketch before the next draw, exit 0" '[ $rc -eq 0 ] && [ "$(grep -c "^draw" <<<"$out")" -eq 2 ]'

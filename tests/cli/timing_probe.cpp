@@ -13,8 +13,14 @@ void draw() {
   background(frameCount * 10 % 256);
   std::printf("draw frameCount=%d millis=%d mouseX=%d mouseY=%d pmouseX=%d pressed=%d key=%d\n", frameCount,
               millis(), mouseX, mouseY, pmouseX, int(mouseIsPressed), key);
+  if (frameCount == 2) saveFrame("probe-##.png");
   if (frameCount == 3) frameRate(30);
 }
 
-void keyPressed() { std::printf("keyPressed key=%d keyCode=%d frameCount=%d\n", key, keyCode, frameCount); }
+void keyPressed() {
+  if (key == 'n') noLoop();
+  if (key == 'r') redraw();
+  if (key == 'g') loop();
+  std::printf("keyPressed key=%d keyCode=%d frameCount=%d\n", key, keyCode, frameCount);
+}
 void mousePressed() { std::printf("mousePressed button=%d x=%d frameCount=%d\n", mouseButton, mouseX, frameCount); }
