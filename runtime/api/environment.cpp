@@ -38,7 +38,8 @@ void size(int w, int h, int /*renderer: always P3D here*/) {
   c.state.resize(w, h);
   ::width = w;
   ::height = h;
-  c.openIfNeeded();
+  // The surface opens at the first drawing call (or after setup()), so smooth() and
+  // noSmooth() may still follow size(), as in Processing.
 }
 
 void frameRate(float fps) {

@@ -1,5 +1,5 @@
 # Command-line tests: the flags, exit codes and event timing every sketch executable has.
-foreach(probe timing_probe throws_in_draw)
+foreach(probe timing_probe throws_in_draw api_tour)
   add_executable(${probe} ${probe}.cpp)
   target_link_libraries(${probe} PRIVATE p3d)
 endforeach()

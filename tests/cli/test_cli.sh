@@ -93,5 +93,9 @@ check "ESC ends the sketch before the next draw, exit 0" '[ $rc -eq 0 ] && [ "$(
 err=$("$bin/throws_in_draw" --headless --frames 5 2>&1 >/dev/null); rc=$?
 check "an exception in draw() exits 1 with a message" '[ $rc -eq 1 ] && grep -q "draw() threw an exception: index 7 out of bounds" <<<"$err"'
 
+out=$("$bin/api_tour" --headless --frames 50 2>err.txt); rc=$?
+check "api_tour calls every API name, exits 0 via exit() at frame 7" '[ $rc -eq 0 ] && grep -q "^tour ok" <<<"$out" && grep -q "^no input" <<<"$out" && [ -s tour-0007.png ]'
+check "api_tour printed no warnings" '[ ! -s err.txt ] || ! grep -v "wrote api_tour.png" err.txt | grep -q .'
+
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]
