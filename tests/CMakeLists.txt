@@ -2,6 +2,7 @@
 # reference, command-line tests, and real-window tests under Xvfb. Every test executable
 # lands in build/bin/ too.
 find_package(GTest REQUIRED)
+include(GoogleTest)
 
 # Small sketches that exist only to be driven by tests (e.g. an input logger).
 p3d_add_sketches(${CMAKE_CURRENT_SOURCE_DIR}/sketches)
