@@ -108,7 +108,11 @@ void deliver(const InputEvent& e) {
       keyIsPressed = true;
       call(cb.keyPressed);
       // Processing sends keyTyped only for printable keys.
-      if (key != CODED && key >= 32 && key != DELETE) call(cb.keyTyped);
+      // P3D's typed event carries keyCode 0 (PSurfaceJOGL), so keyCode reads 0 from here on.
+      if (key != CODED && key >= 32 && key != DELETE) {
+        keyCode = 0;
+        call(cb.keyTyped);
+      }
       // ESC quits after keyPressed() returns, unless the handler changed key.
       if (key == ESC) ctx().exitRequested = true;
       break;

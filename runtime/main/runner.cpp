@@ -170,14 +170,17 @@ int main(int argc, char** argv) {
     Clock::time_point frameStart = Clock::now();
     queue.clear();
     platform->poll(queue);
+    const size_t fromWindow = queue.size();
     saves.clear();
     while (nextEvent < events.size() && events[nextEvent].frame <= tick) {
       const InputEvent& e = events[nextEvent++].event;
       if (e.type == EventType::Save) saves.push_back(e.path);
       else queue.push_back(e);
     }
-    for (InputEvent& e : queue) {
-      if (e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;  // scripted press: at the mouse
+    for (size_t i = 0; i < queue.size(); i++) {
+      InputEvent& e = queue[i];
+      // A scripted press has no position: it happens where the mouse is.
+      if (i >= fromWindow && e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;
       deliver(e);
       if (c.exitRequested) break;
     }

@@ -3,7 +3,9 @@
 // Implemented features
 //  [X] GL 3.3 core context in a window titled with the sketch name
 //  [X] mouse move/drag/press/release in sketch pixels (window resizes and high-DPI scaling
-//      are undone, so mouseX/mouseY stay in size() units)
+//      are undone, so mouseX/mouseY stay in size() units); moves that GLFW 3.3 on X11
+//      loses (onto the top-left pixel, and back from it) are recovered; buttons other
+//      than left/right/middle report mouseButton 0
 //  [X] keys as Processing reports them: key = character or CODED, keyCode = java.awt code;
 //      auto-repeat dropped; the character comes from GLFW's char callback (shift, layout)
 //  [X] the close button ends the sketch
@@ -66,12 +68,21 @@ class GlfwPlatform final : public Platform {
     glfwSwapInterval(0);
     glfwSetWindowUserPointer(window_, this);
     glfwSetCursorPosCallback(window_, [](GLFWwindow* win, double x, double y) {
-      self(win)->pushMouse(EventType::MouseMove, x, y, 0);
+      GlfwPlatform* p = self(win);
+      p->glfwX_ = x;
+      p->glfwY_ = y;
+      p->glfwMoves_++;
+      p->pushMouse(EventType::MouseMove, x, y, 0);
     });
     glfwSetMouseButtonCallback(window_, [](GLFWwindow* win, int button, int action, int) {
-      int b = button == GLFW_MOUSE_BUTTON_RIGHT ? RIGHT : button == GLFW_MOUSE_BUTTON_MIDDLE ? CENTER : LEFT;
+      // Buttons other than these three report mouseButton 0, as PSurfaceJOGL does.
+      int b = button == GLFW_MOUSE_BUTTON_LEFT     ? LEFT
+              : button == GLFW_MOUSE_BUTTON_RIGHT  ? RIGHT
+              : button == GLFW_MOUSE_BUTTON_MIDDLE ? CENTER
+                                                   : 0;
       double x, y;
       glfwGetCursorPos(win, &x, &y);
+      if (action == GLFW_PRESS) self(win)->reportIfSwallowed(x, y);  // a click where a move got lost
       self(win)->pushMouse(action == GLFW_PRESS ? EventType::MousePress : EventType::MouseRelease, x, y, b);
     });
     glfwSetKeyCallback(window_, [](GLFWwindow* win, int k, int, int action, int) {
@@ -86,8 +97,18 @@ class GlfwPlatform final : public Platform {
 
   void poll(std::vector<InputEvent>& out) override {
     glfwPollEvents();
+    if (glfwMoves_ > 0) {
+      // Is the pointer resting where GLFW swallowed its move? glfwGetCursorPos asks the X
+      // server; the events that the server sent before answering are read before deciding.
+      double x, y;
+      glfwGetCursorPos(window_, &x, &y);
+      long moves = glfwMoves_;
+      glfwPollEvents();
+      if (glfwMoves_ == moves) reportIfSwallowed(x, y);  // else: moving, look next frame
+    }
     out.insert(out.end(), pending_.begin(), pending_.end());
     pending_.clear();
+    awaitingChar_ = -1;  // an index into pending_: never valid across polls
   }
   bool closeRequested() const override { return glfwWindowShouldClose(window_); }
   void framebufferSize(int& w, int& h) const override { glfwGetFramebufferSize(window_, &w, &h); }
@@ -97,7 +118,22 @@ class GlfwPlatform final : public Platform {
  private:
   static GlfwPlatform* self(GLFWwindow* w) { return static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w)); }
 
+  // GLFW 3.3's X11 backend drops a pointer motion that lands on the position of its last
+  // cursor warp, which is (0,0) in a window that never warped: the move onto the top-left
+  // pixel never arrives. Its callback also drops a motion back to the position it reported
+  // last, so after that lost (0,0) the move back is lost too. A pointer found resting on such
+  // a position (inside the window) that the sketch has not been told about is reported here.
+  void reportIfSwallowed(double x, double y) {
+    bool swallowed = (x == 0 && y == 0) || (x == glfwX_ && y == glfwY_);
+    if (!swallowed || (x == lastX_ && y == lastY_) || !glfwGetWindowAttrib(window_, GLFW_HOVERED)) return;
+    pushMouse(EventType::MouseMove, x, y, 0);
+  }
+
   void pushMouse(EventType type, double x, double y, int button) {
+    if (type == EventType::MouseMove) {
+      lastX_ = x;
+      lastY_ = y;
+    }
     // Cursor positions are in screen coordinates of the window; scale them to sketch pixels
     // so that a resized or high-DPI window still reports size() units.
     int ww = 1, wh = 1;
@@ -111,6 +147,9 @@ class GlfwPlatform final : public Platform {
   }
 
   void onKey(int k, int action) {
+    // A character belongs only to the key press just before it (GLFW sends both for one
+    // native event); a press that brings none (ctrl+A) must not hand a later one its slot.
+    awaitingChar_ = -1;
     if (action == GLFW_REPEAT) return;  // Processing drops auto-repeat
     InputEvent e;
     e.type = action == GLFW_PRESS ? EventType::KeyDown : EventType::KeyUp;
@@ -146,6 +185,9 @@ class GlfwPlatform final : public Platform {
   std::vector<InputEvent> pending_;
   int awaitingChar_ = -1;
   int heldChar_[512] = {};
+  double glfwX_ = 0, glfwY_ = 0;  // the cursor position GLFW reported last
+  long glfwMoves_ = 0;            // how many it reported
+  double lastX_ = 0, lastY_ = 0;  // the cursor position of the last move we queued
 };
 
 }  // namespace
