@@ -4,8 +4,8 @@
 # Usage: scripts/deps.sh [build|test]   (test adds Xvfb, xdotool and ImageMagick for window tests)
 set -euo pipefail
 
-want=(build-essential cmake pkg-config python3-glad
-      libglfw3-dev libglm-dev libosmesa6-dev libpng-dev libgtest-dev libbenchmark-dev)
+want=(build-essential cmake pkg-config
+      libglfw3-dev libglm-dev libosmesa6-dev libpng-dev libgtest-dev)
 if [ "${1:-build}" = "test" ]; then
   want+=(xvfb xauth xdotool imagemagick x11-utils)
 fi
