@@ -123,11 +123,27 @@ Mesh buildSphereMesh(int ures, int vres) {
 }
 
 const Mesh& sphereMesh(int ures, int vres) {
-  static std::map<std::pair<int, int>, std::unique_ptr<Mesh>> cache;
+  // The most recently used details stay built. A bounded cache: specular.pde sweeps the detail
+  // from 3 to 200 with the mouse, and keeping all of them costs about 400 MB.
+  struct Entry {
+    std::unique_ptr<Mesh> mesh;
+    long lastUse = 0;
+  };
+  static std::map<std::pair<int, int>, Entry> cache;
+  static long clock = 0;
   const SphereDetail d = clampSphereDetail(ures, vres);
-  auto& slot = cache[{d.u, d.v}];
-  if (!slot) slot = std::make_unique<Mesh>(buildSphereMesh(d.u, d.v));
-  return *slot;
+  Entry& e = cache[{d.u, d.v}];
+  e.lastUse = ++clock;
+  if (!e.mesh) {
+    e.mesh = std::make_unique<Mesh>(buildSphereMesh(d.u, d.v));
+    if (cache.size() > kMeshCacheSize) {
+      auto oldest = cache.begin();
+      for (auto it = cache.begin(); it != cache.end(); ++it)
+        if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+      cache.erase(oldest);
+    }
+  }
+  return *e.mesh;
 }
 
 const Mesh& boxMesh() {

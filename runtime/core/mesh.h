@@ -5,6 +5,7 @@
 // because the order decides gl_FrontFacing and so which side of the two-sided lighting a
 // pixel gets (see shared/spec/processing-p3d.md §5).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +32,12 @@ struct SphereDetail {
 };
 SphereDetail clampSphereDetail(int ures, int vres);
 
-// The unit sphere for a (clamped) detail, cached: built once per detail and kept.
+// How many sphere details stay built (CPU here, GPU in the renderer): least recently used
+// ones are dropped beyond this (a 200x200 sphere is about 3 MB on each side).
+constexpr size_t kMeshCacheSize = 8;
+
+// The unit sphere for a (clamped) detail, cached: built once per detail and kept while it is
+// among the kMeshCacheSize most recently used. The reference is valid until the next call.
 const Mesh& sphereMesh(int ures, int vres);
 // Builds without caching (tests).
 Mesh buildSphereMesh(int ures, int vres);

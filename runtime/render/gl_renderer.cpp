@@ -23,18 +23,21 @@ namespace {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, triIbo = 0, lineVao = 0, lineIbo = 0;
   GLsizei triIndices = 0, lineIndices = 0;
+  long lastUse = 0;
 };
+
+void release(GpuMesh& m) {
+  GLuint bufs[] = {m.vbo, m.triIbo, m.lineIbo};
+  glDeleteBuffers(3, bufs);
+  GLuint vaos[] = {m.vao, m.lineVao};
+  glDeleteVertexArrays(2, vaos);
+}
 
 class GLRenderer final : public Renderer {
  public:
   GLRenderer(Platform& p) : platform_(p) {}
   ~GLRenderer() override {
-    for (auto& [k, m] : meshes_) {
-      GLuint bufs[] = {m.vbo, m.triIbo, m.lineIbo};
-      glDeleteBuffers(3, bufs);
-      GLuint vaos[] = {m.vao, m.lineVao};
-      glDeleteVertexArrays(2, vaos);
-    }
+    for (auto& [k, m] : meshes_) release(m);
     GLuint fbos[] = {drawFbo_, resolveFbo_};
     glDeleteFramebuffers(2, fbos);
     GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
@@ -182,11 +185,23 @@ class GLRenderer final : public Renderer {
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   }
 
-  // Meshes go to the GPU once and stay there (keyed by kind and detail).
+  // Meshes go to the GPU once and stay there (keyed by kind and detail) while they are among
+  // the kMeshCacheSize most recently used; GL keeps a deleted buffer alive for queued draws.
   const GpuMesh& upload(const Mesh& mesh) {
     auto it = meshes_.find(mesh.key);
-    if (it != meshes_.end()) return it->second;
+    if (it != meshes_.end()) {
+      it->second.lastUse = ++useClock_;
+      return it->second;
+    }
+    if (meshes_.size() >= kMeshCacheSize) {
+      auto oldest = meshes_.begin();
+      for (auto i = meshes_.begin(); i != meshes_.end(); ++i)
+        if (i->second.lastUse < oldest->second.lastUse) oldest = i;
+      release(oldest->second);
+      meshes_.erase(oldest);
+    }
     GpuMesh g;
+    g.lastUse = ++useClock_;
     const size_t n = mesh.positions.size() * sizeof(float);
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
@@ -223,6 +238,7 @@ class GLRenderer final : public Renderer {
   bool multisampled_ = false;
   GLuint drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
   std::unordered_map<uint64_t, GpuMesh> meshes_;
+  long useClock_ = 0;
   ShaderCache shaders_;
 };
 
