@@ -9,9 +9,8 @@
 
 namespace p3d {
 
-namespace {
-bool parseLong(const std::string& s, long& v) {
-  if (s.empty()) return false;
+bool parseWholeNumber(const std::string& s, long& v) {
+  if (s.empty() || s[0] == ' ' || s[0] == '\t') return false;
   errno = 0;
   char* end = nullptr;
   long x = std::strtol(s.c_str(), &end, 10);
@@ -19,7 +18,6 @@ bool parseLong(const std::string& s, long& v) {
   v = x;
   return true;
 }
-}  // namespace
 
 bool parseEvents(const std::string& text, const std::string& name,
                  std::vector<ScheduledEvent>& out, std::string& error) {
@@ -43,7 +41,7 @@ bool parseEvents(const std::string& text, const std::string& name,
     for (std::string t; words >> t;) w.push_back(t);
     if (w.empty()) continue;
     long frame = 0;
-    if (!parseLong(w[0], frame) || frame < 0)
+    if (!parseWholeNumber(w[0], frame) || frame < 0)
       return fail("expected a frame number (0 or more) first, got '" + w[0] + "'");
     if (frame > kMaxEventFrame)
       return fail("frame " + w[0] + " is too large (at most " + std::to_string(kMaxEventFrame) + ")");
@@ -65,7 +63,7 @@ bool parseEvents(const std::string& text, const std::string& name,
     if (what == "mouse") {
       if (!args(2, 2, "mouse X Y")) return false;
       long x, y;
-      if (!parseLong(w[2], x) || !parseLong(w[3], y) || std::labs(x) > 1000000 || std::labs(y) > 1000000)
+      if (!parseWholeNumber(w[2], x) || !parseWholeNumber(w[3], y) || std::labs(x) > 1000000 || std::labs(y) > 1000000)
         return fail("mouse position must be two integers, got '" + w[2] + " " + w[3] + "'");
       e.type = EventType::MouseMove;
       e.x = int(x);

@@ -24,6 +24,9 @@ struct ScheduledEvent {
   int line = 0;
 };
 
+// A whole decimal number, the entire string (no spaces, no trailing text); false otherwise.
+bool parseWholeNumber(const std::string& s, long& v);
+
 constexpr long kMaxEventFrame = 100000000;  // 1e8 frames: about 19 days at 60 fps
 
 // Parses the text of an events file. On error returns false and sets `error` to

@@ -1,21 +1,10 @@
 #include "options.h"
 
-#include <cerrno>
 #include <cstdlib>
 
-namespace p3d {
+#include "../core/events_file.h"
 
-namespace {
-bool toLong(const std::string& s, long& v) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  long x = std::strtol(s.c_str(), &end, 10);
-  if (errno || *end) return false;
-  v = x;
-  return true;
-}
-}  // namespace
+namespace p3d {
 
 bool parseOptions(int argc, const char* const* argv, Options& o, std::string& error) {
   for (int i = 1; i < argc; i++) {
@@ -41,7 +30,7 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
       std::string v;
       if (!need(v)) return false;
       long n;
-      if (!toLong(v, n) || n < 1 || n > 100000000) {
+      if (!parseWholeNumber(v, n) || n < 1 || n > 100000000) {
         error = "--frames needs a whole number from 1 to 100000000, got '" + v + "'";
         return false;
       }
@@ -51,7 +40,7 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
       if (!need(v)) return false;
       size_t comma = v.find(',');
       long x, y;
-      if (comma == std::string::npos || !toLong(v.substr(0, comma), x) || !toLong(v.substr(comma + 1), y) ||
+      if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
           std::labs(x) > 1000000 || std::labs(y) > 1000000) {
         error = "--mouse needs X,Y (two whole numbers), got '" + v + "'";
         return false;
