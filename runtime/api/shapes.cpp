@@ -46,7 +46,8 @@ void submit(const p3d::Mesh& mesh, const glm::mat4& objectToEye, const glm::mat3
   const auto& m = c.state.material;
   if (!m.hasFill && !m.hasStroke) return;
   p3d::DrawCall dc;
-  dc.mesh = &mesh;
+  dc.mesh = m.shadingMethod == p3d::ShadingMethod::Flat ? &p3d::flatMesh(mesh) : &mesh;
+  dc.strokeMesh = &mesh;
   dc.modelview = objectToEye;
   dc.normalMatrix = normals;
   dc.projection = c.state.projection;

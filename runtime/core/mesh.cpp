@@ -1,5 +1,6 @@
 #include "mesh.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -144,6 +145,52 @@ const Mesh& sphereMesh(int ures, int vres) {
     }
   }
   return *e.mesh;
+}
+
+Mesh buildFlatMesh(const Mesh& smooth) {
+  Mesh m;
+  m.key = smooth.key | (uint64_t(1) << 61);
+  m.closedConvex = smooth.closedConvex;
+  auto at = [&](uint32_t i) {
+    return std::array<float, 3>{smooth.positions[3 * i], smooth.positions[3 * i + 1], smooth.positions[3 * i + 2]};
+  };
+  for (size_t t = 0; t + 2 < smooth.triangles.size(); t += 3) {
+    auto a = at(smooth.triangles[t]), b = at(smooth.triangles[t + 1]), c = at(smooth.triangles[t + 2]);
+    float u[3], v[3], n[3];
+    for (int k = 0; k < 3; k++) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(len > 1e-12f)) continue;  // zero-area triangles (pole fans, seams) have no normal
+    float centre[3];
+    for (int k = 0; k < 3; k++) centre[k] = (a[k] + b[k] + c[k]) / 3.0f;
+    for (const auto& p : {a, b, c}) {
+      uint32_t idx = uint32_t(m.positions.size() / 3);
+      m.positions.insert(m.positions.end(), {p[0], p[1], p[2]});
+      m.normals.insert(m.normals.end(), {n[0] / len, n[1] / len, n[2] / len});
+      m.centroids.insert(m.centroids.end(), {centre[0], centre[1], centre[2]});
+      m.triangles.push_back(idx);
+    }
+  }
+  return m;
+}
+
+const Mesh& flatMesh(const Mesh& smooth) {
+  static std::map<uint64_t, std::pair<long, std::unique_ptr<Mesh>>> cache;
+  static long clock = 0;
+  auto& e = cache[smooth.key];
+  e.first = ++clock;
+  if (!e.second) {
+    e.second = std::make_unique<Mesh>(buildFlatMesh(smooth));
+    if (cache.size() > kMeshCacheSize) {
+      auto oldest = cache.begin();
+      for (auto it = cache.begin(); it != cache.end(); ++it)
+        if (it->second.first < oldest->second.first) oldest = it;
+      cache.erase(oldest);
+    }
+  }
+  return *e.second;
 }
 
 const Mesh& boxMesh() {

@@ -17,6 +17,7 @@ struct Mesh {
   std::vector<float> normals;      // xyz per vertex (not renormalised, as in Processing)
   std::vector<uint32_t> triangles; // 3 indices per triangle, Processing's order
   std::vector<uint32_t> lines;     // 2 indices per stroke edge
+  std::vector<float> centroids;    // flat-shading copies only: xyz of each vertex's triangle centroid
   bool closedConvex = false;       // true for sphere and box: back faces are hidden from outside
   int vertexCount() const { return int(positions.size() / 3); }
   int triangleCount() const { return int(triangles.size() / 3); }
@@ -41,6 +42,12 @@ constexpr size_t kMeshCacheSize = 8;
 const Mesh& sphereMesh(int ures, int vres);
 // Builds without caching (tests).
 Mesh buildSphereMesh(int ures, int vres);
+
+// Flat (constant) shading copy of a mesh: three vertices per non-degenerate triangle, each
+// with the face normal (right-hand rule, outward for sphere and box) and the centroid, so a
+// triangle is lit once. Cached like sphereMesh(); valid until the next call.
+const Mesh& flatMesh(const Mesh& smooth);
+Mesh buildFlatMesh(const Mesh& smooth);
 
 // The unit box (box(1)); box(w, h, d) scales it.
 const Mesh& boxMesh();

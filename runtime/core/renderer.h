@@ -17,7 +17,8 @@
 namespace p3d {
 
 struct DrawCall {
-  const Mesh* mesh = nullptr;
+  const Mesh* mesh = nullptr;        // the fill geometry (the flat-shading copy under flatShading)
+  const Mesh* strokeMesh = nullptr;  // the edges, from the shape's own mesh
   glm::mat4 modelview{1};   // object -> eye, including the shape's own scale (radius, box size)
   glm::mat3 normalMatrix{1};
   glm::mat4 projection{1};

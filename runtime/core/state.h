@@ -19,6 +19,11 @@ float quantize8(float v);
 // Light colours are floats x/255 clamped to [0,1], not quantised.
 float lightChannel(float v);
 
+// The chapter's extensions (not Processing): which specular reflection model, which shading
+// method. The values match the constants of processing.h.
+enum class SpecularModel { Processing = 0, Phong = 1, Blinn = 2, BlinnGaussian = 3, BlinnTrowbridgeReitz = 4, CookTorrance = 5 };
+enum class ShadingMethod { Flat = 0, Gouraud = 1, Phong = 2 };
+
 struct Material {
   glm::vec4 fill{1, 1, 1, 1};  // k_d (and alpha)
   glm::vec4 stroke{0, 0, 0, 1};
@@ -28,6 +33,11 @@ struct Material {
   glm::vec3 emissive{0, 0, 0};         // k_e
   float shininess = 1;                 // default 1: a very broad highlight
   bool setAmbient = false;             // set forever by the first ambient() call
+  SpecularModel specularModel = SpecularModel::Processing;
+  ShadingMethod shadingMethod = ShadingMethod::Gouraud;  // P3D lights vertices
+  float roughness = 0.3f;              // m (Gaussian, Trowbridge-Reitz, Beckmann)
+  glm::vec3 iorN{1.5f, 1.5f, 1.5f};    // refractive index per channel (glass)
+  glm::vec3 iorK{0, 0, 0};             // extinction coefficient (0: dielectric)
 };
 
 enum class LightKind { Ambient, Directional, Point, Spot };

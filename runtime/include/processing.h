@@ -129,6 +129,35 @@ void emissive(float r, float g, float b);
 void shininess(float shine);
 
 // ---------------------------------------------------------------------------------------------
+// The chapter's shading models (extensions: not in Processing; see docs/shading/)
+//
+// Like shininess(), these are material state: they apply to the shapes drawn after the call
+// and persist across frames. The defaults are Processing's own: PROCESSING_SPECULAR under
+// GOURAUD_SHADING.
+// ---------------------------------------------------------------------------------------------
+// Specular reflection models ("...SPECULAR": how a light's highlight is computed)
+constexpr int PROCESSING_SPECULAR = 0;     // P3D's max(N.H, 0)^shininess, no N.L gate
+constexpr int PHONG_SPECULAR = 1;          // Phong: max(R.V, 0)^shininess, only where N.L > 0
+constexpr int BLINN_SPECULAR = 2;          // Blinn: max(N.H, 0)^shininess, only where N.L > 0
+constexpr int BLINN_GAUSSIAN = 3;          // Blinn 1977, Gaussian facets: exp(-(xi/m)^2)
+constexpr int BLINN_TROWBRIDGE_REITZ = 4;  // Blinn 1977, ellipsoid facets (m^2/(cos^2 xi (m^2-1)+1))^2
+constexpr int COOK_TORRANCE = 5;           // (F/pi) D G / ((N.L)(N.V)), Beckmann D, exact Fresnel F
+// Shading methods ("..._SHADING": where the lighting is evaluated)
+constexpr int FLAT_SHADING = 0;     // constant: once per polygon, at its centre, face normal
+constexpr int GOURAUD_SHADING = 1;  // per vertex, colours interpolated (P3D's way)
+constexpr int PHONG_SHADING = 2;    // normals interpolated and renormalised, lit per pixel
+// Metals for metal(): measured complex refractive index at 650/550/450 nm (R, G, B)
+constexpr int IRON = 0, ALUMINIUM = 1, ALUMINUM = 1, GOLD = 2, SILVER = 3, COPPER = 4;
+
+void specularModel(int model);
+void shadingMethod(int method);
+void roughness(float m);                  // m of the Gaussian, Trowbridge-Reitz, Beckmann terms
+void refractiveIndex(float n);            // a dielectric (glass 1.5, water 1.33)
+void refractiveIndex(float n, float k);   // a conductor, the same in every channel
+void refractiveIndex(float nr, float ng, float nb, float kr, float kg, float kb);
+void metal(int which);                    // IRON, ALUMINIUM, GOLD, SILVER, COPPER
+
+// ---------------------------------------------------------------------------------------------
 // 3D shapes
 // ---------------------------------------------------------------------------------------------
 void sphere(float r);

@@ -110,9 +110,9 @@ class GLRenderer final : public Renderer {
   }
 
   void draw(const DrawCall& dc) override {
-    const GpuMesh& gm = upload(*dc.mesh);
     const Material& m = dc.material;
     counters.drawCalls++;
+    const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = shaders_.fill(dc);
       glUseProgram(prog.id);
@@ -123,12 +123,15 @@ class GLRenderer final : public Renderer {
       if (dc.cullBackFaces) glDisable(GL_CULL_FACE);
       counters.triangles += gm.triIndices / 3;
     }
-    if (m.hasStroke && gm.lineIndices > 0) {
-      const Program& prog = shaders_.line();
-      glUseProgram(prog.id);
-      prog.setLine(dc);
-      glBindVertexArray(gm.lineVao);
-      glDrawElements(GL_LINES, gm.lineIndices, GL_UNSIGNED_INT, nullptr);
+    if (m.hasStroke && dc.strokeMesh) {
+      const GpuMesh& sm = upload(*dc.strokeMesh);
+      if (sm.lineIndices > 0) {
+        const Program& prog = shaders_.line();
+        glUseProgram(prog.id);
+        prog.setLine(dc);
+        glBindVertexArray(sm.lineVao);
+        glDrawElements(GL_LINES, sm.lineIndices, GL_UNSIGNED_INT, nullptr);
+      }
     }
   }
 
@@ -202,18 +205,25 @@ class GLRenderer final : public Renderer {
     }
     GpuMesh g;
     g.lastUse = ++useClock_;
+    // One buffer: positions, then normals, then (flat-shading copies) centroids.
     const size_t n = mesh.positions.size() * sizeof(float);
+    const bool flat = !mesh.centroids.empty();
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
     glGenBuffers(1, &g.vbo);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(2 * n), nullptr, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr((flat ? 3 : 2) * n), nullptr, GL_STATIC_DRAW);
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n), mesh.positions.data());
     glBufferSubData(GL_ARRAY_BUFFER, GLintptr(n), GLsizeiptr(n), mesh.normals.data());
+    if (flat) glBufferSubData(GL_ARRAY_BUFFER, GLintptr(2 * n), GLsizeiptr(n), mesh.centroids.data());
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(n));
+    if (flat) {
+      glEnableVertexAttribArray(2);
+      glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(2 * n));
+    }
     glGenBuffers(1, &g.triIbo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.triIbo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * 4), mesh.triangles.data(), GL_STATIC_DRAW);

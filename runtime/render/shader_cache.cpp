@@ -36,6 +36,7 @@ SlotTerms terms(const Light& l, const Material& m, bool all) {
   return t;
 }
 
+// The GLSL for one light inside shade(ecVertex, ecNormal): only the terms it can produce.
 std::string slotCode(int i, const SlotTerms& t) {
   if (!t.ambient && !t.diffuse && !t.specular) return "";
   const std::string I = "[" + std::to_string(i) + "]";
@@ -48,17 +49,9 @@ std::string slotCode(int i, const SlotTerms& t) {
                            ", lightSpot" + I + ".x, lightSpot" + I + ".y);\n"
                      : "  spotf = 1.0;\n";
   if (t.ambient) s += "  totalAmbient += lightAmbient" + I + " * falloff;\n";
-  if (t.diffuse) {
-    s += "  totalFrontDiffuse += lightDiffuse" + I + " * falloff * spotf * lambertFactor(lightDir, ecNormal);\n";
-    s += "#if TWO_SIDED\n  totalBackDiffuse += lightDiffuse" + I +
-         " * falloff * spotf * lambertFactor(lightDir, ecNormalInv);\n#endif\n";
-  }
-  if (t.specular) {
-    s += "  totalFrontSpecular += lightSpecular" + I +
-         " * falloff * spotf * blinnPhongFactor(lightDir, ecVertex, ecNormal, shininess);\n";
-    s += "#if TWO_SIDED\n  totalBackSpecular += lightSpecular" + I +
-         " * falloff * spotf * blinnPhongFactor(lightDir, ecVertex, ecNormalInv, shininess);\n#endif\n";
-  }
+  if (t.diffuse) s += "  totalDiffuse += lightDiffuse" + I + " * falloff * spotf * lambertFactor(lightDir, ecNormal);\n";
+  if (t.specular)
+    s += "  totalSpecular += lightSpecular" + I + " * falloff * spotf * specularTerm(lightDir, ecVertex, ecNormal);\n";
   return s;
 }
 
@@ -72,7 +65,8 @@ GLuint compile(GLenum type, const std::string& src, const std::string& what) {
   if (!ok) {
     char log[4096];
     glGetShaderInfoLog(sh, sizeof log, nullptr, log);
-    std::fprintf(stderr, "p3d: internal error: shader %s does not compile:\n%s\n%s\n", what.c_str(), log, src.c_str());
+    std::fprintf(stderr, "p3d: internal error: shader %s does not compile:\n%s\n", what.c_str(), log);
+    if (std::getenv("P3D_SHADER_DUMP")) std::fprintf(stderr, "%s\n", src.c_str());
     std::exit(1);
   }
   return sh;
@@ -115,6 +109,10 @@ Program link(const std::string& vs, const std::string& fs, const std::string& wh
     p.lightFalloff[i] = loc("lightFalloff" + I);
     p.lightSpot[i] = loc("lightSpot" + I);
   }
+  p.roughness = loc("roughness");
+  p.specularModel = loc("specularModel");
+  p.iorN = loc("iorN");
+  p.iorK = loc("iorK");
   p.displacement = loc("displacement");
   p.strokeColor = loc("strokeColor");
   return p;
@@ -126,7 +124,9 @@ const char* kHeader = "#version 330 core\n";
 
 std::string variantKey(const DrawCall& dc) {
   if (!dc.lights.enabled) return "unlit";
-  std::string key = dc.cullBackFaces ? "lit 1s" : "lit 2s";
+  const char methods[] = {'F', 'G', 'P'};  // flat, Gouraud, Phong shading
+  std::string key = std::string("lit ") + (dc.cullBackFaces ? "1s " : "2s ") + methods[int(dc.material.shadingMethod)] +
+                    (dc.allTerms ? "*" : std::to_string(int(dc.material.specularModel)));
   if (dc.allTerms) key += " all";
   for (int i = 0; i < dc.lights.count; i++) {
     SlotTerms t = terms(dc.lights.light[size_t(i)], dc.material, dc.allTerms);
@@ -155,17 +155,29 @@ const Program& ShaderCache::fill(const DrawCall& dc) {
   std::string key = variantKey(dc);
   auto it = fill_.find(key);
   if (it != fill_.end()) return it->second;
-  std::string vs;
+  std::string vs, fs;
   if (!dc.lights.enabled) {
     vs = std::string(kHeader) + glsl::p3d_unlit_vert;
+    fs = std::string(kHeader) + glsl::p3d_color_frag;
   } else {
-    std::string body = glsl::p3d_light_vert;
+    const Material& m = dc.material;
+    std::string shade = glsl::p3d_shade_glsl;
     const std::string marker = "//@LIGHTS@";
-    body.replace(body.find(marker), marker.size(), lightBlocks(dc));
-    vs = std::string(kHeader) + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
-         glsl::p3d_lighting_glsl + body;
+    shade.replace(shade.find(marker), marker.size(), lightBlocks(dc));
+    std::string lib = std::string(kHeader) + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
+                      (dc.allTerms ? std::string("#define SPECULAR_MODEL_UNIFORM 1\n")
+                                   : "#define SPECULAR_MODEL " + std::to_string(int(m.specularModel)) + "\n") +
+                      "#define FLAT_SHADING_METHOD " + (m.shadingMethod == ShadingMethod::Flat ? "1" : "0") + "\n" +
+                      glsl::p3d_lighting_glsl + glsl::shading_models_glsl;
+    if (m.shadingMethod == ShadingMethod::Phong) {  // light every pixel
+      vs = std::string(kHeader) + glsl::p3d_phong_vert;
+      fs = lib + shade + glsl::p3d_phong_frag;
+    } else {  // light vertices (Gouraud) or polygons (flat)
+      vs = lib + shade + glsl::p3d_light_vert;
+      fs = std::string(kHeader) + glsl::p3d_color_frag;
+    }
   }
-  Program p = link(vs, std::string(kHeader) + glsl::p3d_color_frag, "'" + key + "'");
+  Program p = link(vs, fs, "'" + key + "'");
   return fill_.emplace(key, p).first->second;
 }
 
@@ -179,6 +191,10 @@ void Program::setCommon(const DrawCall& dc) const {
   glUniform3fv(ks, 1, glm::value_ptr(m.specular));
   glUniform3fv(ke, 1, glm::value_ptr(m.emissive));
   glUniform1f(shininess, m.shininess);
+  glUniform1f(roughness, m.roughness);
+  glUniform1i(specularModel, int(m.specularModel));
+  glUniform3fv(iorN, 1, glm::value_ptr(m.iorN));
+  glUniform3fv(iorK, 1, glm::value_ptr(m.iorK));
   for (int i = 0; i < dc.lights.count; i++) {
     const Light& l = dc.lights.light[size_t(i)];
     glUniform4fv(lightPosition[i], 1, glm::value_ptr(l.position));

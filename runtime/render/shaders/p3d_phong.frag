@@ -1,0 +1,14 @@
+// p3d_phong.frag - Phong shading: interpolate normals, renormalise, light every pixel.
+in vec3 ecPosition;
+in vec3 ecNormalRaw;
+out vec4 fragColor;
+
+void main() {
+  // Interpolated unit normals are shorter than 1 inside a triangle (0.43 at worst for
+  // sphereDetail(3)) and vanish where the vertex normals are opposite: renormalise, and fall
+  // back to the normal facing the eye when there is no direction left.
+  float len = length(ecNormalRaw);
+  vec3 N = len > 1e-6 ? ecNormalRaw / len : -normalize(ecPosition);
+  if (!gl_FrontFacing) N = -N;  // two-sided, as P3D
+  fragColor = vec4(shade(ecPosition, N), kd.a);
+}
