@@ -90,6 +90,7 @@ endfunction()
 
 p3d_add_sketches(${CMAKE_SOURCE_DIR}/sketches)
 p3d_add_sketches(${CMAKE_SOURCE_DIR}/examples)
+add_subdirectory(runtime/tools)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -11,6 +11,7 @@ p3d_add_sketches(${CMAKE_CURRENT_SOURCE_DIR}/sketches)
 set(P3D_CHAPTER_SKETCHES ambient specular shininess emissive)
 
 add_subdirectory(unit)
+add_subdirectory(brdf)
 add_subdirectory(cli)
 add_subdirectory(pixels)
 add_subdirectory(window)

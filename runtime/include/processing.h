@@ -143,7 +143,7 @@ constexpr int BLINN_GAUSSIAN = 3;          // Blinn 1977, Gaussian facets: exp(-
 constexpr int BLINN_TROWBRIDGE_REITZ = 4;  // Blinn 1977, ellipsoid facets (m^2/(cos^2 xi (m^2-1)+1))^2
 constexpr int COOK_TORRANCE = 5;           // (F/pi) D G / ((N.L)(N.V)), Beckmann D, exact Fresnel F
 // Shading methods ("..._SHADING": where the lighting is evaluated)
-constexpr int FLAT_SHADING = 0;     // constant: once per polygon, at its centre, face normal
+constexpr int FLAT_SHADING = 0;     // constant: once per triangle, at its centroid, face normal
 constexpr int GOURAUD_SHADING = 1;  // per vertex, colours interpolated (P3D's way)
 constexpr int PHONG_SHADING = 2;    // normals interpolated and renormalised, lit per pixel
 // Metals for metal(): measured complex refractive index at 650/550/450 nm (R, G, B)

@@ -42,7 +42,7 @@ std::string slotCode(int i, const SlotTerms& t) {
   const std::string I = "[" + std::to_string(i) + "]";
   std::string s = "  // light " + std::to_string(i) + "\n";
   if (t.kind == 'D') s += "  lightDir = -lightNormal" + I + ";\n";
-  else if (t.diffuse || t.specular) s += "  lightDir = normalize(lightPosition" + I + ".xyz - ecVertex);\n";
+  else if (t.diffuse || t.specular) s += "  lightDir = safeNormalize(lightPosition" + I + ".xyz - ecVertex);\n";
   s += t.falloff ? "  falloff = falloffFactor(lightPosition" + I + ".xyz, ecVertex, lightFalloff" + I + ");\n"
                  : "  falloff = 1.0;\n";
   s += t.kind == 'S' ? "  spotf = spotFactor(lightPosition" + I + ".xyz, ecVertex, lightNormal" + I +
@@ -111,6 +111,7 @@ Program link(const std::string& vs, const std::string& fs, const std::string& wh
   }
   p.roughness = loc("roughness");
   p.specularModel = loc("specularModel");
+  p.orthographic = loc("orthographic");
   p.iorN = loc("iorN");
   p.iorK = loc("iorK");
   p.displacement = loc("displacement");
@@ -193,6 +194,7 @@ void Program::setCommon(const DrawCall& dc) const {
   glUniform1f(shininess, m.shininess);
   glUniform1f(roughness, m.roughness);
   glUniform1i(specularModel, int(m.specularModel));
+  glUniform1i(orthographic, dc.projection[2][3] == 0.0f);  // w does not depend on z: parallel
   glUniform3fv(iorN, 1, glm::value_ptr(m.iorN));
   glUniform3fv(iorK, 1, glm::value_ptr(m.iorK));
   for (int i = 0; i < dc.lights.count; i++) {

@@ -17,7 +17,7 @@ namespace p3d {
 struct Program {
   GLuint id = 0;
   GLint modelview = -1, projection = -1, normalMatrix = -1;
-  GLint kd = -1, ka = -1, ks = -1, ke = -1, shininess = -1, roughness = -1, iorN = -1, iorK = -1, specularModel = -1;
+  GLint kd = -1, ka = -1, ks = -1, ke = -1, shininess = -1, roughness = -1, iorN = -1, iorK = -1, specularModel = -1, orthographic = -1;
   GLint lightPosition[kMaxLights], lightNormal[kMaxLights], lightAmbient[kMaxLights],
       lightDiffuse[kMaxLights], lightSpecular[kMaxLights], lightFalloff[kMaxLights],
       lightSpot[kMaxLights];

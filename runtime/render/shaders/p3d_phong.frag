@@ -8,7 +8,8 @@ void main() {
   // sphereDetail(3)) and vanish where the vertex normals are opposite: renormalise, and fall
   // back to the normal facing the eye when there is no direction left.
   float len = length(ecNormalRaw);
-  vec3 N = len > 1e-6 ? ecNormalRaw / len : -normalize(ecPosition);
+  vec3 toEye = length(ecPosition) > 0.0 ? -normalize(ecPosition) : vec3(0.0, 0.0, 1.0);
+  vec3 N = len > 1e-6 ? ecNormalRaw / len : toEye;
   if (!gl_FrontFacing) N = -N;  // two-sided, as P3D
   fragColor = vec4(shade(ecPosition, N), kd.a);
 }

@@ -10,6 +10,7 @@ uniform vec3 ka, ks, ke;   // ambient, specular, emissive reflectance
 uniform float shininess;   // exponent of Processing's, Phong's and Blinn's power terms
 uniform float roughness;   // m of the Gaussian, Trowbridge-Reitz and Beckmann distributions
 uniform vec3 iorN, iorK;   // complex refractive index n + ik per channel (k = 0: dielectric)
+uniform bool orthographic; // the view direction is +z everywhere under ortho()
 
 uniform vec4 lightPosition[8];  // w = 0: directional
 uniform vec3 lightNormal[8];
@@ -40,7 +41,9 @@ vec3 specularTerm(vec3 L, vec3 P, vec3 N) {
     return vec3(blinnPhongFactor(L, P, N, shininess));  // no N.L gate, as P3D
   float NdotL = dot(N, L);
   if (!(NdotL > 0.0)) return vec3(0.0);  // the chapter's models: no highlight on the unlit side
-  vec3 V = -normalize(P);
+  // Toward the eye. (Processing's own term above uses -P/|P| even under ortho(); the chapter's
+  // models use the true view direction, which is +z for a parallel projection.)
+  vec3 V = orthographic ? vec3(0.0, 0.0, 1.0) : -safeNormalize(P);
   if (SPECULAR_MODEL == PHONG_SPECULAR) {
     vec3 R = 2.0 * NdotL * N - L;
     return vec3(phong(dot(R, V), shininess));

@@ -40,7 +40,7 @@ float fresnelConductor(float c, float n, float k) {
 float beckmann(float c, float m) {
   if (!(c > 0.0)) return 0.0;
   c = min(c, 1.0);
-  m = max(m, 1e-3);
+  m = clamp(m, 1e-3, 1e3);
   float c2 = c * c, m2 = m * m;
   float tan2 = (1.0 - c) * (1.0 + c) / c2;        // 1 - c is exact near 1
   float denom = 4.0 * m2 * c2 * c2;
@@ -52,7 +52,7 @@ float beckmann(float c, float m) {
 float gaussian(float c, float m) {
   if (!(c > 0.0)) return 0.0;
   float xi = acos(min(c, 1.0));
-  float r = xi / max(m, 1e-3);
+  float r = xi / clamp(m, 1e-3, 1e3);
   return exp(-r * r);
 }
 
@@ -60,9 +60,9 @@ float gaussian(float c, float m) {
 float trowbridgeReitz(float c, float m) {
   if (!(c > 0.0)) return 0.0;
   c = min(c, 1.0);
-  float m2 = max(m, 1e-3);
+  float m2 = clamp(m, 1e-3, 1e3);                 // the range brdf.h keeps
   m2 *= m2;
-  float d = c * c * (m2 - 1.0) + 1.0;             // = c^2 m^2 + (1 - c^2) > 0
+  float d = c * c * m2 + (1.0 - c) * (1.0 + c);   // cos^2 (m^2 - 1) + 1, without cancellation
   float q = m2 / d;
   return q * q;
 }
@@ -77,7 +77,7 @@ float geometry(float NdotH, float NdotV, float NdotL, float VdotH) {
 // max(x, 0)^n with pow(0, 0) = 1 and n < 0 treated as 0 (GLSL's pow is undefined there).
 float clampedPow(float x, float n) {
   n = max(n, 0.0);
-  x = max(x, 0.0);
+  x = clamp(x, 0.0, 1.0);  // a cosine rounded just past 1 must not grow with n
   return x > 0.0 ? pow(x, n) : (n == 0.0 ? 1.0 : 0.0);
 }
 float phong(float RdotV, float n) { return clampedPow(RdotV, n); }
