@@ -53,8 +53,8 @@ void submit(const p3d::Mesh& mesh, const glm::mat4& objectToEye, const glm::mat3
   dc.projection = c.state.projection;
   dc.material = m;
   dc.lights = c.state.lights;
-  dc.cullBackFaces = c.specialise && m.hasFill && m.fill.a >= 1 && backFacesHidden(objectToEye, boundRadius, isBox);
-  dc.allTerms = !c.specialise;
+  dc.cullBackFaces = c.cullHiddenBackFaces && m.hasFill && m.fill.a >= 1 && backFacesHidden(objectToEye, boundRadius, isBox);
+  dc.allTerms = !c.specialiseShaders;
   c.gfx().draw(dc);
 }
 

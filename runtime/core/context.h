@@ -37,9 +37,11 @@ class Context {
   bool firstFrame = true;  // the setup() frame clears to the background colour
   bool looping = true, redrawRequested = false, exitRequested = false;
   int requestedSamples = 2;  // Processing's smooth(): 2x MSAA
-  // false (environment P3D_PLAIN=1): no back-face culling and one shader with every term,
-  // like Processing's; the benchmark uses it to show what specialisation saves.
-  bool specialise = true;
+  // Processing's way, for the benchmark (environment P3D_PLAIN): "1" turns both off,
+  // "shader" only the shader specialisation (one shader with every term of every light and a
+  // run-time model switch), "cull" only the back-face culling.
+  bool specialiseShaders = true;
+  bool cullHiddenBackFaces = true;
 
   float targetFps = 60;
   double frameTimeAvg = 1.0 / 60;      // EMA of frame time (frameRate() = 1 / this)

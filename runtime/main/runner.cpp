@@ -114,7 +114,11 @@ int main(int argc, char** argv) {
 
   Context& c = ctx();
   c.sketchName = name;
-  if (const char* plain = std::getenv("P3D_PLAIN")) c.specialise = std::string(plain) != "1";
+  if (const char* plain = std::getenv("P3D_PLAIN")) {
+    std::string p = plain;
+    c.specialiseShaders = !(p == "1" || p == "shader");
+    c.cullHiddenBackFaces = !(p == "1" || p == "cull");
+  }
   c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
                  mousePressed, mouseReleased, mouseMoved, mouseDragged};
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {

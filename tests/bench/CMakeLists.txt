@@ -1,4 +1,4 @@
 # Benchmarks: they print tables and assert nothing (never a timed test).
 add_executable(bench_sketches bench_sketches.cpp)
-add_dependencies(bench_sketches ${P3D_CHAPTER_SKETCHES})
+add_dependencies(bench_sketches ${P3D_CHAPTER_SKETCHES} all_models fig13_05_cook_torrance_metals)
 add_custom_target(bench COMMAND bench_sketches DEPENDS bench_sketches ${P3D_CHAPTER_SKETCHES} USES_TERMINAL)

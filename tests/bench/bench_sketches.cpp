@@ -4,11 +4,13 @@
 // A benchmark, not a test: it prints numbers and asserts nothing. Each sketch runs as its
 // own process (as a user runs it) with --stats --counters; the table shows the median over
 // the runs of each run's median and p90 frame time, and of the start-up time.
-// "plain" is the same sketch with P3D_PLAIN=1: Processing's way (one shader evaluating every
-// term of every light, both sides, no back-face culling); runs alternate between the two so
-// machine noise hits both alike.
+// "one shader" is the same sketch with P3D_PLAIN=shader: one shader that does all (every term
+// of every light, the specular model chosen at run time); "plain" is P3D_PLAIN=1, Processing's
+// way (one shader and no back-face culling). Runs alternate so machine noise hits all alike.
 //
-//   build/bin/bench_sketches [--runs N] [--frames N]
+//   build/bin/bench_sketches [--runs N] [--frames N] [SKETCH...]
+// Without SKETCH names: the four chapter sketches and the all_models and metals examples
+// (the chapter's specular models under Phong shading).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -23,8 +25,8 @@ struct Run {
   std::string renderer;
 };
 
-bool runOnce(const std::string& exe, int frames, bool plain, Run& r) {
-  std::string cmd = std::string(plain ? "P3D_PLAIN=1 " : "") + "'" + exe + "' --headless --frames " + std::to_string(frames) +
+bool runOnce(const std::string& exe, int frames, const char* plain, Run& r) {
+  std::string cmd = std::string(plain ? std::string("P3D_PLAIN=") + plain + " " : "") + "'" + exe + "' --headless --frames " + std::to_string(frames) +
                     " --mouse 200,150 --out /dev/null --stats --counters 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return false;
@@ -51,36 +53,42 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int runs = 5, frames = 60;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  std::vector<std::string> sketches;
+  for (int i = 1; i < argc; i++) {
     std::string a = argv[i];
-    if (a == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--frames") frames = std::max(2, std::atoi(argv[i + 1]));
+    if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--frames" && i + 1 < argc) frames = std::max(2, std::atoi(argv[++i]));
+    else sketches.push_back(a);
   }
+  if (sketches.empty())
+    sketches = {"ambient", "specular", "shininess", "emissive", "all_models", "fig13_05_cook_torrance_metals"};
   std::string dir = argv[0];
   dir = dir.substr(0, dir.find_last_of('/') + 1);
-  const char* sketches[] = {"ambient", "specular", "shininess", "emissive"};
-  std::printf("Chapter sketches, headless 400x300, mouse at (200,150): %d runs x %d frames each\n", runs, frames);
-  std::printf("| sketch    | median ms | p90 ms | plain median ms | plain/specialised | triangles/frame | startup ms |\n");
-  std::printf("|-----------|-----------|--------|-----------------|-------------------|-----------------|------------|\n");
+  std::printf("Headless, mouse at (200,150): %d runs x %d frames each\n", runs, frames);
+  std::printf("| sketch                        | median ms | p90 ms | one shader ms | plain ms | plain/specialised | triangles/frame | startup ms |\n");
+  std::printf("|-------------------------------|-----------|--------|---------------|----------|-------------------|-----------------|------------|\n");
   std::string renderer;
-  for (const char* s : sketches) {
-    std::vector<double> med, p90, start, plainMed;
+  for (const std::string& name : sketches) {
+    const char* s = name.c_str();
+    std::vector<double> med, p90, start, uberMed, plainMed;
     long tris = 0;
     for (int r = 0; r < runs; r++) {
-      Run run, plain;
-      if (!runOnce(dir + s, frames, false, run) || !runOnce(dir + s, frames, true, plain)) {
+      Run run, uber, plain;
+      if (!runOnce(dir + s, frames, nullptr, run) || !runOnce(dir + s, frames, "shader", uber) ||
+          !runOnce(dir + s, frames, "1", plain)) {
         std::fprintf(stderr, "bench_sketches: %s failed to run\n", s);
         return 1;
       }
       med.push_back(run.median);
       p90.push_back(run.p90);
       start.push_back(run.startup);
+      uberMed.push_back(uber.median);
       plainMed.push_back(plain.median);
       tris = run.triangles;
       renderer = run.renderer;
     }
-    std::printf("| %-9s | %9.2f | %6.2f | %15.2f | %17.2f | %15ld | %10.1f |\n", s, median(med), median(p90),
-                median(plainMed), median(plainMed) / median(med), tris, median(start));
+    std::printf("| %-29s | %9.2f | %6.2f | %13.2f | %8.2f | %17.2f | %15ld | %10.1f |\n", s, median(med), median(p90),
+                median(uberMed), median(plainMed), median(plainMed) / median(med), tris, median(start));
   }
   std::printf("renderer: %s\n", renderer.c_str());
   return 0;
