@@ -1,8 +1,12 @@
 # Pixel tests: the chapter sketches, run headless, against the independent double-precision
 # CPU reference in tests/reference (written from the P3D spec; it uses nothing from runtime/
-# except p3d::readPng / writePng to load and save PNGs).
+# except p3d::readPng / writePng to load and save PNGs, and the header-only formulas of
+# runtime/shading/brdf.h, which the chapter's specular models call: the GLSL is checked
+# against that C++ source of truth).
 add_library(p3d_reference STATIC ${CMAKE_SOURCE_DIR}/tests/reference/p3d_reference.cpp)
-target_include_directories(p3d_reference PUBLIC ${CMAKE_SOURCE_DIR}/tests/reference)
+target_include_directories(p3d_reference PUBLIC ${CMAKE_SOURCE_DIR}/tests/reference
+                           PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(p3d_reference PRIVATE glm::glm)
 target_compile_options(p3d_reference PRIVATE ${P3D_WARNINGS})
 
 # The same chapter sketches built single-sampled (see single_sample_sketch.cpp), into their
@@ -32,4 +36,25 @@ add_dependencies(test_pixels ${P3D_CHAPTER_SKETCHES} ${P3D_SINGLE_SAMPLE_TARGETS
 include(GoogleTest)
 # Every test name starts with "pixels." so that `ctest -R pixel` selects them.
 gtest_discover_tests(test_pixels TEST_PREFIX "pixels." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS pixels TIMEOUT 60)
+
+# The chapter's specular models x shading methods (test_model_pixels.cpp): one test sketch,
+# single-sampled, driven by keys; kept out of bin/ (it is not a chapter sketch).
+set(P3D_MODEL_SKETCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/model-sketch)
+add_executable(p3d_pixels_model_sketch model_sketch.cpp)
+target_link_libraries(p3d_pixels_model_sketch PRIVATE p3d)
+target_compile_options(p3d_pixels_model_sketch PRIVATE ${P3D_WARNINGS})
+set_target_properties(p3d_pixels_model_sketch PROPERTIES OUTPUT_NAME model_sketch
+                      RUNTIME_OUTPUT_DIRECTORY ${P3D_MODEL_SKETCH_DIR})
+
+add_executable(test_model_pixels test_model_pixels.cpp)
+# runtime/ for "core/png_io.h" and "shading/brdf.h", "shading/metals.h".
+target_include_directories(test_model_pixels PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(test_model_pixels PRIVATE p3d_reference p3d_core GTest::gtest_main)
+target_compile_options(test_model_pixels PRIVATE ${P3D_WARNINGS})
+target_compile_definitions(test_model_pixels PRIVATE
+                           P3D_MODEL_SKETCH="$<TARGET_FILE:p3d_pixels_model_sketch>")
+add_dependencies(test_model_pixels p3d_pixels_model_sketch)
+# Every test name starts with "models." so that `ctest -R models` selects them.
+gtest_discover_tests(test_model_pixels TEST_PREFIX "models." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS pixels TIMEOUT 60)

@@ -7,6 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include <glm/glm.hpp>
+
+#include "shading/brdf.h"  // the C++ source of truth of the chapter's formulas (runtime/)
+
 namespace p3dref {
 
 namespace {
@@ -67,8 +71,11 @@ Vec3 cameraToEye(const Scene& s, Vec3 world) {
   return {world[0] - s.width / 2.0, world[1] - s.height / 2.0, world[2] - eyeZ(s.height)};
 }
 
-// ---- sections 1-2: per-vertex lighting in eye space ----------------------------------------
-// Returns the UNCLAMPED vertex colour for normal N (front: N, back: -N; section 1 two-sided).
+// ---- sections 1-2: lighting in eye space ---------------------------------------------------
+glm::dvec3 toGlm(Vec3 a) { return {a[0], a[1], a[2]}; }
+
+// Returns the UNCLAMPED colour of point P for normal N (front: N, back: -N; section 1
+// two-sided). Gouraud calls it per vertex, flat shading per triangle, Phong shading per pixel.
 Vec3 shade(Vec3 P, Vec3 N, const Material& m, const std::vector<Light>& lights, const Variant& v) {
   Vec3 amb{0, 0, 0}, diff{0, 0, 0}, spec{0, 0, 0};
   for (const Light& li : lights) {
@@ -89,14 +96,8 @@ Vec3 shade(Vec3 P, Vec3 N, const Material& m, const std::vector<Light>& lights, 
       double lambert = std::max(0.0, dot(N, L));
       diff = add(diff, mul(li.diffuse, falloff * spot * lambert));
     }
-    if (anyPositive(li.specular)) {
-      // Blinn-Phong: H = normalize(L + V), V = -normalize(P). No N.L > 0 gate (issue #5362).
-      Vec3 H = normalize(sub(L, normalize(P)));
-      double nh = std::max(0.0, dot(N, H));
-      double sigma = std::pow(nh, m.shininess);  // std::pow(0, 0) == 1, as spec'd
-      if (v.specularNdotLGate && dot(N, L) <= 0) sigma = 0;  // deliberately wrong variant
-      spec = add(spec, mul(li.specular, falloff * spot * sigma));
-    }
+    if (anyPositive(li.specular))
+      spec = add(spec, mul(mul(li.specular, specularTerm(L, P, N, m, v)), falloff * spot));
   }
   // front.rgb = Amb*k_a + D*k_d + S*k_s + k_e (section 2); materials are bytes / 255.
   Vec3 c = mul(amb, unit8(m.ambient));
@@ -109,10 +110,81 @@ struct ScreenVertex {
   double x, y;      // image coordinates, y down, pixel (i, j) has its centre at (i+.5, j+.5)
   double z;         // NDC depth, affine in screen space
   double invW;      // 1 / clip w, for perspective-correct interpolation
-  Vec3 front, back; // unclamped lit colours
+  Vec3 front, back; // unclamped lit colours (Gouraud)
+  Vec3 P, N;        // eye-space position and (unnormalised) vertex normal (Phong shading)
 };
 
 }  // namespace
+
+// ---- the specular term of one light --------------------------------------------------------
+// PROCESSING_SPECULAR is Processing's own (spec section 2); the chapter's models follow
+// processing.h: masked where N.L <= 0, V = -P/|P|, H = brdf::halfVector(L, V) (no highlight
+// when L = -V), every formula a p3d::brdf call in double.
+Vec3 specularTerm(Vec3 L, Vec3 P, Vec3 N, const Material& m, const Variant& v) {
+  namespace brdf = p3d::brdf;
+  auto gray = [](double x) { return Vec3{x, x, x}; };
+  if (m.model == SpecularModel::Processing) {
+    // Blinn-Phong: H = normalize(L + V), V = -normalize(P). No N.L > 0 gate (issue #5362).
+    Vec3 H = normalize(sub(L, normalize(P)));
+    double nh = std::max(0.0, dot(N, H));
+    double sigma = std::pow(nh, m.shininess);  // std::pow(0, 0) == 1, as spec'd
+    if (v.specularNdotLGate && dot(N, L) <= 0) sigma = 0;  // deliberately wrong variant
+    return gray(sigma);
+  }
+  const glm::dvec3 gN = toGlm(N), gL = toGlm(L), gV = -toGlm(normalize(P));
+  const double NdotL = glm::dot(gN, gL);
+  if (!(NdotL > 0) && !v.noNdotLMask) return gray(0);  // no highlight on the unlit side
+  if (m.model == SpecularModel::Phong)
+    return gray(brdf::phong(glm::dot(brdf::reflect(gL, gN), gV), m.shininess));
+  glm::dvec3 H;
+  if (!brdf::halfVector(gL, gV, H)) return gray(0);
+  const double NdotH = glm::dot(gN, H);
+  switch (m.model) {
+    case SpecularModel::Blinn: return gray(brdf::blinnPhong(NdotH, m.shininess));
+    case SpecularModel::BlinnGaussian: return gray(brdf::gaussian(NdotH, m.roughness));
+    case SpecularModel::BlinnTrowbridgeReitz: return gray(brdf::trowbridgeReitz(NdotH, m.roughness));
+    default: break;
+  }
+  // COOK_TORRANCE. brdf::cookTorrance is the BRDF rho_s = (F/pi) D G / ((N.L)(N.V)); the
+  // reflected light is rho_s E with E = I (N.L), and Processing's diffuse k_d I (N.L) is pi
+  // times a Lambert BRDF, so in the units of the other terms the highlight is
+  // pi (N.L) rho_s = F D G / (N.V) (processing.h, p3d_shade.glsl). 0 where N.V <= 0.
+  Vec3 out{0, 0, 0};
+  const double NdotV = glm::dot(gN, gV);
+  if (!(NdotV > 0)) return out;
+  if (!v.fresnelTextbookTypo && !v.beckmannCT1982) {
+    for (int c = 0; c < 3; c++)
+      out[c] = brdf::kPi<double> * NdotL *
+               brdf::cookTorrance(gN, gL, gV, m.roughness, m.iorN[c], m.iorK[c]);
+    return out;
+  }
+  // A deliberately wrong variant, assembled from the parts: F D G / (N.V).
+  const double VdotH = glm::dot(gV, H);
+  const double D = brdf::beckmann(NdotH, m.roughness) * (v.beckmannCT1982 ? 4 : 1);
+  const double G = brdf::geometry(NdotH, NdotV, NdotL, VdotH);
+  for (int c = 0; c < 3; c++) {
+    double F = m.iorK[c] > 0 ? brdf::fresnelConductor(VdotH, m.iorN[c], m.iorK[c])
+                             : (v.fresnelTextbookTypo ? fresnelTextbook(VdotH, m.iorN[c], true)
+                                                      : brdf::fresnelDielectric(VdotH, m.iorN[c]));
+    out[c] = F * D * G / NdotV;
+  }
+  return out;
+}
+
+double fresnelTextbook(double cosTheta, double n, bool typo) {
+  const double c = std::min(std::max(cosTheta, -1.0), 1.0);
+  if (c <= 1e-9) return 1;
+  const double t1 = std::acos(c), s2 = std::sin(t1) / n;
+  if (s2 >= 1) return 1;  // total internal reflection
+  const double t2 = std::asin(s2);
+  if (t1 < 1e-6) {  // normal incidence: both ratios tend to ((n - 1)/(n + 1))^2
+    const double f0 = (n - 1) * (n - 1) / ((n + 1) * (n + 1));
+    return typo ? 0 : f0;
+  }
+  const double rs = std::pow(std::sin(t1 - t2) / std::sin(t1 + t2), 2);
+  const double rp = std::pow(std::tan(t1 - t2) / std::tan(t1 + t2), 2);
+  return 0.5 * (typo ? rs - rp : rs + rp);
+}
 
 // ---- sketch-side float32 helpers ------------------------------------------------------------------
 float mapf(float v, float a, float b, float c, float d) { return c + (d - c) * ((v - a) / (b - a)); }
@@ -231,10 +303,15 @@ Image render(const Scene& scene, const Variant& variant) {
                                                  scene.background / 255});
   std::vector<double> depth(size_t(W) * H, 1.0);  // cleared to the far plane (NDC z = 1)
   std::vector<int> owner(size_t(W) * H, -1);
-  // Per pixel and sphere draw: the colour range over the pixel square (see Pixel::lo/hi).
+  std::vector<int> ownerTriangle(size_t(W) * H, -1);
+  std::vector<double> edgeDist(size_t(W) * H, std::numeric_limits<double>::infinity());
+  // Per pixel and sphere draw: the colour range over the pixel square (see Pixel::lo/hi) and
+  // over the triangles within kEdgeAmbiguity of the centre (Pixel::nearLo/nearHi).
   struct Envelope {
     Vec3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
     int triangles = 0;
+    Vec3 nearLo{1e9, 1e9, 1e9}, nearHi{-1e9, -1e9, -1e9};
+    int near = 0;
   };
   std::vector<std::vector<Envelope>> envelope(scene.spheres.size(),
                                               std::vector<Envelope>(size_t(W) * H));
@@ -242,6 +319,7 @@ Image render(const Scene& scene, const Variant& variant) {
   for (size_t si = 0; si < scene.spheres.size(); si++) {
     const SphereDraw& d = scene.spheres[si];
     const SphereMesh mesh = buildSphere(d.radius, d.detailU, d.detailV);
+    const ShadingMethod method = d.material.method;
 
     // Vertex stage: P = M p (M = camera * translate), N = normalize(normal) (the normal matrix
     // of a translation is the identity), clip = Projection P, then the viewport.
@@ -258,11 +336,16 @@ Image render(const Scene& scene, const Variant& variant) {
       v.y = (1 - ndcY) / 2 * H;  // GL's bottom-up rows read back top-down
       v.z = ndcZ;
       v.invW = 1 / cw;
-      v.front = shade(P, N, d.material, d.lights, variant);
-      v.back = shade(P, neg(N), d.material, d.lights, variant);
+      v.P = P;
+      v.N = mesh.normals[i];
+      if (method == ShadingMethod::Gouraud) {
+        v.front = shade(P, N, d.material, d.lights, variant);
+        v.back = shade(P, neg(N), d.material, d.lights, variant);
+      }
     }
 
-    for (const auto& tri : mesh.triangles) {
+    for (size_t ti = 0; ti < mesh.triangles.size(); ti++) {
+      const auto& tri = mesh.triangles[ti];
       const ScreenVertex& a = sv[tri[0]];
       const ScreenVertex& b = sv[tri[1]];
       const ScreenVertex& c = sv[tri[2]];
@@ -270,40 +353,81 @@ Image render(const Scene& scene, const Variant& variant) {
       double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
       if (area == 0) continue;  // the degenerate seam triangles
       const bool front = area > 0;
+      // Flat shading: one colour per triangle, lit at its centroid with its right-hand face
+      // normal (outward on the sphere); triangles without a normal (zero area) are dropped.
+      Vec3 flatFront{0, 0, 0}, flatBack{0, 0, 0};
+      if (method == ShadingMethod::Flat) {
+        const Vec3 &pa = mesh.positions[tri[0]], &pb = mesh.positions[tri[1]], &pc = mesh.positions[tri[2]];
+        const Vec3 u = sub(pb, pa), w = sub(pc, pa);
+        const Vec3 n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        if (!(length(n) > 0)) continue;
+        const Vec3 faceN = normalize(n);
+        const Vec3 centre = cameraToEye(scene, add(mul(add(add(pa, pb), pc), 1.0 / 3), d.translate));
+        flatFront = shade(centre, faceN, d.material, d.lights, variant);
+        flatBack = shade(centre, neg(faceN), d.material, d.lights, variant);
+      }
       // Barycentric weights at any point, extrapolated outside the triangle, and the colour
-      // there (perspective-correct: c/w and 1/w are affine on screen).
+      // there (perspective-correct: attribute/w and 1/w are affine on screen).
       auto colorAt = [&](double wa, double wb, double wc) {
+        if (method == ShadingMethod::Flat) return front ? flatFront : flatBack;
         const double pa = wa * a.invW, pb = wb * b.invW, pc = wc * c.invW, sum = pa + pb + pc;
-        const Vec3 &ca = front ? a.front : a.back, &cb = front ? b.front : b.back,
-                   &cc = front ? c.front : c.back;
-        Vec3 out;
-        for (int k = 0; k < 3; k++) out[k] = (pa * ca[k] + pb * cb[k] + pc * cc[k]) / sum;
-        return out;
+        auto lerp = [&](const Vec3& va, const Vec3& vb, const Vec3& vc) {
+          Vec3 out;
+          for (int k = 0; k < 3; k++) out[k] = (pa * va[k] + pb * vb[k] + pc * vc[k]) / sum;
+          return out;
+        };
+        if (method == ShadingMethod::Gouraud)
+          return front ? lerp(a.front, b.front, c.front) : lerp(a.back, b.back, c.back);
+        // Phong shading: the interpolated normal, renormalised (facing the eye if it vanishes),
+        // negated on a back face.
+        const Vec3 P = lerp(a.P, b.P, c.P), Nraw = lerp(a.N, b.N, c.N);
+        const double len = length(Nraw);
+        Vec3 N = len > 1e-6 ? mul(Nraw, 1 / len) : neg(normalize(P));
+        if (!front) N = neg(N);
+        return shade(P, N, d.material, d.lights, variant);
       };
       // The weights are affine in (x, y); these are their screen-space derivatives.
       const double dwa[2] = {(b.y - c.y) / area, (c.x - b.x) / area};
       const double dwb[2] = {(c.y - a.y) / area, (a.x - c.x) / area};
+      const double dwc[2] = {-dwa[0] - dwb[0], -dwa[1] - dwb[1]};
+      // Pixels per unit of weight across each edge (1 / |grad w|): w * this = signed distance.
+      const double ga = 1 / std::hypot(dwa[0], dwa[1]), gb = 1 / std::hypot(dwb[0], dwb[1]),
+                   gc = 1 / std::hypot(dwc[0], dwc[1]);
       const double minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
       const double minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
       // Front faces only: on a closed convex mesh they are exactly the visible surface. The
       // square [px, px+1] x [py, py+1] overlaps the triangle unless a bounding-box axis or one
       // edge separates them; each weight's maximum over the square is its centre value plus
       // half the sum of its absolute derivatives. The range of the colour over the square is
-      // spanned by the corners (the colour is affine up to the tiny perspective term).
+      // spanned by the corners (the colour is affine up to the tiny perspective term; under
+      // Phong shading it is not affine, and the corners only approximate the range).
       auto envelopeUpdate = [&](int px, int py, double wa, double wb, double wc) {
         if (px > maxX || px + 1 < minX || py > maxY || py + 1 < minY) return;
         const double ra = (std::abs(dwa[0]) + std::abs(dwa[1])) / 2;
         const double rb = (std::abs(dwb[0]) + std::abs(dwb[1])) / 2;
-        const double rc = (std::abs(dwa[0] + dwb[0]) + std::abs(dwa[1] + dwb[1])) / 2;
+        const double rc = (std::abs(dwc[0]) + std::abs(dwc[1])) / 2;
         if (wa + ra < 0 || wb + rb < 0 || wc + rc < 0) return;
         Envelope& e = envelope[si][size_t(py) * W + px];
+        auto clamp255 = [](double x) { return std::min(std::max(x, 0.0), 1.0) * 255; };
+        // Flat shading, within kEdgeAmbiguity of the centre: the triangle's colour (the colour
+        // at the nearest point, with the weights clamped to the triangle, in general).
+        if (method == ShadingMethod::Flat && std::min({wa * ga, wb * gb, wc * gc}) >= -kEdgeAmbiguity) {
+          const double ca = std::max(wa, 0.0), cb = std::max(wb, 0.0), cc = std::max(wc, 0.0);
+          const double sum = ca + cb + cc;
+          const Vec3 col = colorAt(ca / sum, cb / sum, cc / sum);
+          e.near++;
+          for (int k = 0; k < 3; k++) {
+            e.nearLo[k] = std::min(e.nearLo[k], clamp255(col[k]));
+            e.nearHi[k] = std::max(e.nearHi[k], clamp255(col[k]));
+          }
+        }
         e.triangles++;
         for (double sx : {-0.5, 0.5}) {
           for (double sy : {-0.5, 0.5}) {
             const double ca = wa + sx * dwa[0] + sy * dwa[1], cb = wb + sx * dwb[0] + sy * dwb[1];
             const Vec3 col = colorAt(ca, cb, 1 - ca - cb);
             for (int k = 0; k < 3; k++) {
-              const double v = std::min(std::max(col[k], 0.0), 1.0) * 255;
+              const double v = clamp255(col[k]);
               e.lo[k] = std::min(e.lo[k], v);
               e.hi[k] = std::max(e.hi[k], v);
             }
@@ -329,6 +453,8 @@ Image render(const Scene& scene, const Variant& variant) {
           color[idx] = colorAt(wa, wb, wc);
           depth[idx] = z;
           owner[idx] = int(si);
+          ownerTriangle[idx] = int(ti);
+          edgeDist[idx] = std::min({wa * ga, wb * gb, wc * gc});
         }
       }
     }
@@ -348,12 +474,19 @@ Image render(const Scene& scene, const Variant& variant) {
         p.rgb[k] = std::round(p.exact[k]);
       }
       p.sphere = owner[idx];
+      p.triangle = ownerTriangle[idx];
+      p.edgeDistance = edgeDist[idx];
+      p.nearLo = p.nearHi = p.exact;
       if (p.sphere >= 0) {
         const Envelope& e = envelope[size_t(p.sphere)][idx];
         p.triangles = e.triangles;
         for (int k = 0; k < 3; k++) {
           p.lo[k] = e.triangles ? e.lo[k] : p.exact[k];
           p.hi[k] = e.triangles ? e.hi[k] : p.exact[k];
+          if (e.near) {
+            p.nearLo[k] = std::min(p.nearLo[k], e.nearLo[k]);
+            p.nearHi[k] = std::max(p.nearHi[k], e.nearHi[k]);
+          }
         }
       }
       p.covered = owner[idx] >= 0;
