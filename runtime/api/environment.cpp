@@ -72,7 +72,10 @@ void smooth(int level) {
 void noSmooth() { smooth(1); }
 
 void saveFrame() { saveFrame("screen-####.png"); }
-void saveFrame(const std::string& name) { ctx().save(name); }
+void saveFrame(const std::string& name) {
+  std::string error;
+  if (!ctx().save(name, error)) p3d::warnOnce("saveFrame:" + name, "saveFrame(): " + error);
+}
 
 void println(const std::string& s) { std::printf("%s\n", s.c_str()); std::fflush(stdout); }
 void println(const char* s) { println(std::string(s)); }

@@ -47,15 +47,14 @@ void Context::endFrame() {
   frameBegun = false;
 }
 
-bool Context::save(const std::string& pattern) {
+bool Context::save(const std::string& pattern, std::string& error) {
   Image img;
-  if (!gfx().readPixels(img)) return false;
-  std::string path = insertFrame(pattern, ::frameCount), error;
-  if (!writePng(path, img, error)) {
-    warnOnce("saveFrame:" + path, "saveFrame(): " + error);
+  openIfNeeded();  // reading back needs no frame in progress
+  if (!renderer->readPixels(img)) {
+    error = "cannot read the frame back";
     return false;
   }
-  return true;
+  return writePng(insertFrame(pattern, ::frameCount), img, error);
 }
 
 void Context::reset() {

@@ -53,8 +53,9 @@ class Context {
   void openIfNeeded();
   void beginFrame();  // Processing's beginDraw
   void endFrame();    // Processing's endDraw
-  // Writes the current picture to a PNG (#### replaced by frameCount). Returns success.
-  bool save(const std::string& pattern);
+  // Writes the current picture to a PNG (#### replaced by frameCount). On failure returns
+  // false and sets `error` (it prints nothing).
+  bool save(const std::string& pattern, std::string& error);
 
   void reset();  // back to a fresh sketch (tests)
 };

@@ -29,7 +29,6 @@ __attribute__((weak)) void mouseDragged();
 #include "../core/events_file.h"
 #include "../core/input.h"
 #include "../core/message.h"
-#include "../core/png_io.h"
 #include "../platform/platform.h"
 #include "../render/gl_renderer.h"
 #include "options.h"
@@ -162,10 +161,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> saves;
   FrameCounters lastCounters;
   auto saveTo = [&](const std::string& pattern) {
-    Image img;
-    std::string path = insertFrame(pattern, frameCount), err;
-    if (!c.renderer->readPixels(img) || !writePng(path, img, err)) {
-      notice(name + ": " + (err.empty() ? "cannot read the frame back" : err));
+    std::string err;
+    if (!c.save(pattern, err)) {
+      notice(name + ": " + err);
       saveFailed = true;
     }
   };
