@@ -36,7 +36,6 @@ class ShaderCache {
   bool init(std::string& error);
   const Program& fill(const DrawCall& dc);
   const Program& line() const { return line_; }
-  int variants() const { return int(fill_.size()); }
 
  private:
   std::unordered_map<std::string, Program> fill_;
