@@ -24,10 +24,19 @@ foreach(sketch ${P3D_CHAPTER_SKETCHES})
   list(APPEND P3D_SINGLE_SAMPLE_TARGETS ${target})
 endforeach()
 
+# What both pixel test programs share: the temporary directory, running a sketch headless,
+# the diagnostics (pixel_harness.h).
+add_library(p3d_pixel_harness STATIC pixel_harness.cpp)
+# runtime/ for "core/png_io.h" (p3d_core keeps that directory private).
+target_include_directories(p3d_pixel_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(p3d_pixel_harness PUBLIC p3d_reference p3d_core GTest::gtest)
+target_compile_options(p3d_pixel_harness PRIVATE ${P3D_WARNINGS})
+
 add_executable(test_pixels test_sketch_pixels.cpp chapter_scenes.cpp)
 # runtime/ for "core/png_io.h" (p3d_core keeps that directory private).
 target_include_directories(test_pixels PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
-target_link_libraries(test_pixels PRIVATE p3d_reference p3d_core GTest::gtest_main)
+target_link_libraries(test_pixels PRIVATE p3d_pixel_harness p3d_reference p3d_core GTest::gtest_main)
 target_compile_options(test_pixels PRIVATE ${P3D_WARNINGS})
 target_compile_definitions(test_pixels PRIVATE P3D_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            P3D_SINGLE_SAMPLE_DIR="${P3D_SINGLE_SAMPLE_DIR}")
@@ -50,7 +59,8 @@ set_target_properties(p3d_pixels_model_sketch PROPERTIES OUTPUT_NAME model_sketc
 add_executable(test_model_pixels test_model_pixels.cpp)
 # runtime/ for "core/png_io.h" and "shading/brdf.h", "shading/metals.h".
 target_include_directories(test_model_pixels PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
-target_link_libraries(test_model_pixels PRIVATE p3d_reference p3d_core GTest::gtest_main)
+target_link_libraries(test_model_pixels PRIVATE p3d_pixel_harness p3d_reference p3d_core
+                      GTest::gtest_main)
 target_compile_options(test_model_pixels PRIVATE ${P3D_WARNINGS})
 target_compile_definitions(test_model_pixels PRIVATE
                            P3D_MODEL_SKETCH="$<TARGET_FILE:p3d_pixels_model_sketch>")

@@ -26,14 +26,10 @@
 // amplified difference image (|run - ref| * 32) in <dir>.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <string>
@@ -41,15 +37,17 @@
 
 #include <glm/glm.hpp>
 
-#include "core/png_io.h"
 #include "p3d_reference.h"
+#include "pixel_harness.h"
 #include "shading/brdf.h"
 #include "shading/metals.h"
 
-namespace fs = std::filesystem;
 using p3dref::Scene;
 using p3dref::ShadingMethod;
 using p3dref::SpecularModel;
+using p3dpixels::isBackground;
+using p3dpixels::keepImages;
+using p3dpixels::TempDir;
 
 namespace {
 
@@ -60,22 +58,7 @@ struct Tolerance {
   double meanErr;    // mean |run - round(exact)| over the unambiguous interior pixels
 };
 
-struct TempDir : ::testing::Environment {
-  static fs::path& path() {
-    static fs::path p;
-    return p;
-  }
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "p3d-models-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) FAIL() << "mkdtemp failed";
-    path() = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!path().empty()) fs::remove_all(path(), ec);
-  }
-};
-const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir);
+const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir("p3d-models-"));
 
 // ---- the cases -------------------------------------------------------------------------------
 struct Config {
@@ -171,23 +154,9 @@ std::vector<Config> allConfigs() {
 
 // ---- running the sketch ----------------------------------------------------------------------
 bool runSketch(const Config& c, const std::string& tag, p3d::Image& img, std::string& error) {
-  const fs::path dir = TempDir::path();
-  const fs::path png = dir / (tag + ".png"), log = dir / (tag + ".log"), events = dir / (tag + ".events");
-  {
-    std::ofstream ev(events);
-    for (char k : keysFor(c)) ev << "1 key " << k << "\n";
-  }
-  const std::string cmd = "'" + std::string(P3D_MODEL_SKETCH) + "' --headless --frames 1 --out '" +
-                          png.string() + "' --events '" + events.string() + "' > '" + log.string() +
-                          "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
-    std::ifstream in(log);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    error = cmd + " failed (status " + std::to_string(rc) + "): " + text;
-    return false;
-  }
-  return p3d::readPng(png.string(), img, error);
+  std::string events;
+  for (char k : keysFor(c)) events += std::string("1 key ") + k + "\n";
+  return p3dpixels::runSketch(P3D_MODEL_SKETCH, "--frames 1", events, tag, img, error);
 }
 
 // ---- comparison ------------------------------------------------------------------------------
@@ -212,11 +181,6 @@ struct Stats {
   long refCovered = 0, runCovered = 0, perimeter = 0;
   long backgroundChecked = 0, backgroundWrong = 0;
 };
-
-bool isBackground(const p3d::Image& img, int x, int y, int gray) {
-  const uint8_t* p = &img.rgba[(size_t(y) * img.width + x) * 4];
-  return p[0] == gray && p[1] == gray && p[2] == gray;
-}
 
 Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background, bool flat) {
   Stats st;
@@ -306,48 +270,18 @@ auto refPixels(const p3dref::Image& img) {
 }
 
 std::string worstPixels(const p3d::Image& run, const p3dref::Image& ref, int count) {
-  std::vector<std::pair<double, int>> errs;
-  for (int i = 0; i < ref.width * ref.height; i++) {
-    if (!ref.pixels[i].interior) continue;
-    double e = 0;
-    for (int k = 0; k < 3; k++)
-      e = std::max(e, std::abs(run.rgba[size_t(i) * 4 + k] - ref.pixels[i].exact[k]));
-    errs.push_back({e, i});
-  }
-  std::sort(errs.rbegin(), errs.rend());
-  std::string out;
-  char line[320];
-  for (int n = 0; n < count && n < int(errs.size()) && errs[n].first > 0; n++) {
-    const int i = errs[n].second;
-    const p3dref::Pixel& p = ref.pixels[i];
-    const uint8_t* q = &run.rgba[size_t(i) * 4];
-    std::snprintf(line, sizeof line,
-                  "  (%d,%d) run %d,%d,%d ref %.4f,%.4f,%.4f near [%.1f..%.1f, %.1f..%.1f, "
-                  "%.1f..%.1f] edge %.5f px, triangle %d\n",
-                  i % ref.width, i / ref.width, q[0], q[1], q[2], p.exact[0], p.exact[1],
-                  p.exact[2], p.nearLo[0], p.nearHi[0], p.nearLo[1], p.nearHi[1], p.nearLo[2],
-                  p.nearHi[2], p.edgeDistance, p.triangle);
-    out += line;
-  }
-  return out;
-}
-
-void keepImages(const std::string& tag, const p3d::Image& run, const p3dref::Image& ref) {
-  const char* keep = std::getenv("P3D_PIXELS_KEEP");
-  if (!keep || !*keep) return;
-  fs::create_directories(keep);
-  p3d::Image refImg = run, diff = run;
-  for (size_t i = 0; i < ref.pixels.size(); i++) {
-    for (int k = 0; k < 3; k++) {
-      refImg.rgba[i * 4 + k] = uint8_t(ref.pixels[i].rgb[k]);
-      const double e = std::abs(double(run.rgba[i * 4 + k]) - ref.pixels[i].rgb[k]);
-      diff.rgba[i * 4 + k] = uint8_t(std::min(255.0, e * 32));
-    }
-  }
-  std::string err;
-  p3d::writePng((fs::path(keep) / (tag + "-run.png")).string(), run, err);
-  p3d::writePng((fs::path(keep) / (tag + "-ref.png")).string(), refImg, err);
-  p3d::writePng((fs::path(keep) / (tag + "-diff.png")).string(), diff, err);
+  return p3dpixels::worstPixels(
+      run, ref, count, &p3dref::Pixel::exact,
+      [](int x, int y, const uint8_t* q, const p3dref::Pixel& p) {
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "  (%d,%d) run %d,%d,%d ref %.4f,%.4f,%.4f near [%.1f..%.1f, %.1f..%.1f, "
+                      "%.1f..%.1f] edge %.5f px, triangle %d\n",
+                      x, y, q[0], q[1], q[2], p.exact[0], p.exact[1], p.exact[2], p.nearLo[0],
+                      p.nearHi[0], p.nearLo[1], p.nearHi[1], p.nearLo[2], p.nearHi[2],
+                      p.edgeDistance, p.triangle);
+        return std::string(line);
+      });
 }
 
 void printStats(const char* what, const std::string& name, const Stats& st, bool flat) {

@@ -9,22 +9,19 @@
 // amplified difference image (|run - ref| * 32) in <dir>.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "core/png_io.h"
 #include "chapter_scenes.h"
 #include "p3d_reference.h"
+#include "pixel_harness.h"
 
 namespace fs = std::filesystem;
 using p3dref::Scene;
@@ -76,46 +73,18 @@ struct Tolerance {
 constexpr Tolerance kSingleSample{"1x", false, 1, 0.002, -0.01, 0.01};
 constexpr Tolerance kMultisample{"msaa", true, 1, 0.03, -0.01, 0.40};
 
-struct TempDir : ::testing::Environment {
-  static fs::path& path() {
-    static fs::path p;
-    return p;
-  }
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "p3d-pixels-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) FAIL() << "mkdtemp failed";
-    path() = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!path().empty()) fs::remove_all(path(), ec);
-  }
-};
-const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir);
+const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir("p3d-pixels-"));
 
 // ---- running a sketch ---------------------------------------------------------------------
 
 bool runSketch(const std::string& binDir, const SketchRun& r, const std::string& tag, p3d::Image& img,
                std::string& error) {
-  const fs::path dir = TempDir::path();
-  const fs::path png = dir / (tag + ".png"), log = dir / (tag + ".log"), events = dir / (tag + ".events");
-  std::string cmd = "'" + (fs::path(binDir) / r.sketch).string() + "' --headless --frames " +
-                    std::to_string(r.frames) + " --mouse " + std::to_string(r.mouseX) + "," +
-                    std::to_string(r.mouseY) + " --out '" + png.string() + "'";
-  if (!r.keys.empty()) {
-    std::ofstream ev(events);
-    for (const auto& [frame, key] : r.keys) ev << frame << " key " << key << "\n";
-    cmd += " --events '" + events.string() + "'";
-  }
-  cmd += " > '" + log.string() + "' 2>&1";
-  int rc = std::system(cmd.c_str());
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
-    std::ifstream in(log);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    error = cmd + " failed (status " + std::to_string(rc) + "): " + text;
-    return false;
-  }
-  return p3d::readPng(png.string(), img, error);
+  std::string events;
+  for (const auto& [frame, key] : r.keys) events += std::to_string(frame) + " key " + key + "\n";
+  return p3dpixels::runSketch((fs::path(binDir) / r.sketch).string(),
+                              "--frames " + std::to_string(r.frames) + " --mouse " +
+                                  std::to_string(r.mouseX) + "," + std::to_string(r.mouseY),
+                              events, tag, img, error);
 }
 
 // ---- comparison ---------------------------------------------------------------------------
@@ -129,11 +98,6 @@ struct Stats {
   long backgroundChecked = 0, backgroundWrong = 0;
   double perimeter = 0;            // reference silhouette pixels (covered, not interior)
 };
-
-bool isBackground(const p3d::Image& img, int x, int y, int gray) {
-  const uint8_t* p = &img.rgba[(size_t(y) * img.width + x) * 4];
-  return p[0] == gray && p[1] == gray && p[2] == gray;
-}
 
 // How far the sketch's channel value v lies outside the reference's MSAA range [lo, hi].
 double outside(const p3dref::Pixel& p, int k, double v) {
@@ -184,47 +148,17 @@ Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background) {
 
 // The interior pixels with the largest error against the centre value, for diagnosis.
 std::string worstPixels(const p3d::Image& run, const p3dref::Image& ref, int count) {
-  std::vector<std::pair<double, int>> errs;
-  for (int i = 0; i < ref.width * ref.height; i++) {
-    if (!ref.pixels[i].interior) continue;
-    double e = 0;
-    for (int k = 0; k < 3; k++)
-      e = std::max(e, std::abs(run.rgba[size_t(i) * 4 + k] - ref.pixels[i].rgb[k]));
-    errs.push_back({e, i});
-  }
-  std::sort(errs.rbegin(), errs.rend());
-  std::string out;
-  char line[300];
-  for (int n = 0; n < count && n < int(errs.size()) && errs[n].first > 0; n++) {
-    const int i = errs[n].second;
-    const p3dref::Pixel& p = ref.pixels[i];
-    const uint8_t* q = &run.rgba[size_t(i) * 4];
-    std::snprintf(line, sizeof line,
-                  "  (%d,%d) run %d,%d,%d ref %.2f,%.2f,%.2f range [%.1f..%.1f, %.1f..%.1f, "
-                  "%.1f..%.1f] over %d triangles\n",
-                  i % ref.width, i / ref.width, q[0], q[1], q[2], p.exact[0], p.exact[1],
-                  p.exact[2], p.lo[0], p.hi[0], p.lo[1], p.hi[1], p.lo[2], p.hi[2], p.triangles);
-    out += line;
-  }
-  return out;
-}
-
-void keepImages(const std::string& tag, const p3d::Image& run, const p3dref::Image& ref) {
-  const char* keep = std::getenv("P3D_PIXELS_KEEP");
-  if (!keep || !*keep) return;
-  fs::create_directories(keep);
-  p3d::Image refImg = run, diff = run;
-  for (size_t i = 0; i < ref.pixels.size(); i++) {
-    for (int k = 0; k < 3; k++) {
-      refImg.rgba[i * 4 + k] = uint8_t(ref.pixels[i].rgb[k]);
-      double e = std::abs(double(run.rgba[i * 4 + k]) - ref.pixels[i].rgb[k]);
-      diff.rgba[i * 4 + k] = uint8_t(std::min(255.0, e * 32));
-    }
-  }
-  std::string err;
-  p3d::writePng((fs::path(keep) / (tag + "-run.png")).string(), run, err);
-  p3d::writePng((fs::path(keep) / (tag + "-ref.png")).string(), refImg, err);
-  p3d::writePng((fs::path(keep) / (tag + "-diff.png")).string(), diff, err);
+  return p3dpixels::worstPixels(
+      run, ref, count, &p3dref::Pixel::rgb,
+      [](int x, int y, const uint8_t* q, const p3dref::Pixel& p) {
+        char line[300];
+        std::snprintf(line, sizeof line,
+                      "  (%d,%d) run %d,%d,%d ref %.2f,%.2f,%.2f range [%.1f..%.1f, %.1f..%.1f, "
+                      "%.1f..%.1f] over %d triangles\n",
+                      x, y, q[0], q[1], q[2], p.exact[0], p.exact[1], p.exact[2], p.lo[0], p.hi[0],
+                      p.lo[1], p.hi[1], p.lo[2], p.hi[2], p.triangles);
+        return std::string(line);
+      });
 }
 
 // ---- the cases ------------------------------------------------------------------------------
