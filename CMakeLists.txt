@@ -22,8 +22,15 @@ if(P3D_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+# Headless backends: built when their headers are there, opened at run time (dlopen), so the
+# executables start even where a library is missing. Mesa 25.1+ has EGL but no OSMesa.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET egl)
+if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+  message(WARNING "Neither OSMesa nor EGL headers found: only the window backend is built; "
+                  "headless runs will say that headless rendering is unavailable.")
+endif()
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 
@@ -54,10 +61,25 @@ target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
 # --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
 file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)
+if(NOT OSMESA_FOUND)
+  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
+endif()
+if(NOT EGL_FOUND)
+  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
+endif()
 add_library(p3d_gl STATIC ${P3D_GL_SOURCES} ${P3D_SHADER_HEADER})
 target_include_directories(p3d_gl PRIVATE runtime ${CMAKE_BINARY_DIR}/generated)
-# Never link libGL: GLFW loads it itself, and linking it breaks OSMesa.
-target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::OSMESA PkgConfig::GLFW ${CMAKE_DL_LIBS})
+if(OSMESA_FOUND)
+  target_compile_definitions(p3d_gl PRIVATE P3D_HAVE_OSMESA=1)
+  target_include_directories(p3d_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()
+if(EGL_FOUND)
+  target_compile_definitions(p3d_gl PRIVATE P3D_HAVE_EGL=1)
+  target_include_directories(p3d_gl PRIVATE ${EGL_INCLUDE_DIRS})
+endif()
+# Never link libGL: GLFW loads it itself, and linking it breaks OSMesa. OSMesa and EGL are
+# not linked either: the backends dlopen them.
+target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW ${CMAKE_DL_LIBS})
 target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 want=(build-essential cmake pkg-config
-      libglfw3-dev libglm-dev libosmesa6-dev libpng-dev libgtest-dev)
+      libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev)
 if [ "${1:-build}" = "test" ]; then
   want+=(xvfb xauth xdotool imagemagick x11-utils)
 fi

@@ -48,6 +48,12 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
       o.hasMouse = true;
       o.mouseX = int(x);
       o.mouseY = int(y);
+    } else if (a == "--backend") {
+      if (!need(o.backend)) return false;
+      if (o.backend != "window" && o.backend != "osmesa" && o.backend != "egl") {
+        error = "--backend must be window, osmesa or egl, got '" + o.backend + "'";
+        return false;
+      }
     } else if (a == "--out") {
       if (!need(o.out)) return false;
       if (o.out.empty()) { error = "--out needs a file name"; return false; }
@@ -69,6 +75,8 @@ Runs the sketch in a window, or headless (OSMesa) when there is no display or wi
 
 options:
   --headless         render off-screen; no window (also the fallback without a display)
+  --backend B        window, osmesa or egl (default: a window if a display works, else
+                     OSMesa, else EGL surfaceless; also the environment P3D_BACKEND)
   --frames N         run N frames of draw(), then exit (headless default: 60, or up to
                      the last event of --events)
   --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)

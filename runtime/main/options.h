@@ -7,6 +7,7 @@ namespace p3d {
 struct Options {
   bool help = false;
   bool headless = false;   // --headless: never open a window
+  std::string backend;     // --backend window|osmesa|egl (or P3D_BACKEND); "" = default order
   long frames = -1;        // --frames N: draw() N times, then exit (-1: not given)
   bool hasMouse = false;   // --mouse X,Y: the mouse position from the start
   int mouseX = 0, mouseY = 0;

@@ -92,9 +92,30 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // Backend: a window unless --headless or no display works (then one notice).
+  // Backend: --backend (or P3D_BACKEND), else a window when a display works, else headless:
+  // OSMesa, then EGL surfaceless. Every fallback prints one notice naming what is used.
+  std::string backend = opt.backend;
+  if (const char* env = std::getenv("P3D_BACKEND"); backend.empty() && env && *env) {
+    backend = env;
+    if (backend != "window" && backend != "osmesa" && backend != "egl") {
+      std::fprintf(stderr, "%s: P3D_BACKEND must be window, osmesa or egl, got '%s'\n", name.c_str(), env);
+      return 2;
+    }
+  }
+  if (opt.headless && backend == "window") {
+    std::fprintf(stderr, "%s: --headless and the window backend exclude each other (see %s --help)\n",
+                 name.c_str(), name.c_str());
+    return 2;
+  }
   std::unique_ptr<Platform> platform;
-  bool headless = opt.headless;
+  bool headless = opt.headless || backend == "osmesa" || backend == "egl";
+  const std::string headlessKind = headless ? backend : "";
+  auto openHeadless = [&]() {
+    std::string message;
+    platform = createHeadlessPlatform(headlessKind, message);
+    if (!message.empty()) notice(name + ": " + message);
+    return platform != nullptr;
+  };
   if (!headless) {
     std::string why;
     platform = createWindowPlatform(why);
@@ -103,7 +124,7 @@ int main(int argc, char** argv) {
       notice(name + ": " + why + "; running headless");
     }
   }
-  if (headless) platform = createHeadlessPlatform();
+  if (headless && !openHeadless()) return 1;
 
   long frames = opt.frames;
   if (headless && frames < 0) frames = events.empty() ? 60 : std::max(1L, events.back().frame);
@@ -129,7 +150,7 @@ int main(int argc, char** argv) {
       }
       notice(name + ": " + err + "; running headless");
       headless = true;
-      platform = createHeadlessPlatform();
+      if (!openHeadless()) return nullptr;
       if (!platform->open(w, h, name, err)) {
         notice(name + ": " + err);
         return nullptr;
@@ -228,8 +249,8 @@ int main(int argc, char** argv) {
     std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
                 startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
   if (opt.counters && c.renderer)
-    std::printf("counters: triangles=%ld draw_calls=%ld renderer=\"%s\"\n", lastCounters.triangles,
-                lastCounters.drawCalls, c.renderer->description().c_str());
+    std::printf("counters: triangles=%ld draw_calls=%ld backend=\"%s\" renderer=\"%s\"\n", lastCounters.triangles,
+                lastCounters.drawCalls, platform->name().c_str(), c.renderer->description().c_str());
   std::fflush(stdout);
   c.renderer.reset();
   platform.reset();

@@ -5,6 +5,8 @@
 // Backends:
 //   platform_glfw.cpp    a window (GLFW): mouse, keys, vsync-free pacing by the runner
 //   platform_osmesa.cpp  headless (OSMesa, llvmpipe): no display needed
+//   platform_egl.cpp     headless (EGL surfaceless, llvmpipe): for Mesa without OSMesa (25.1+)
+// The headless libraries are opened at run time, so a missing one is a message.
 #pragma once
 #include <memory>
 #include <string>
@@ -36,6 +38,11 @@ class Platform {
 
 // Window backend. Returns nullptr and sets `why` if no display can be used.
 std::unique_ptr<Platform> createWindowPlatform(std::string& why);
-std::unique_ptr<Platform> createHeadlessPlatform();
+// Headless backends; nullptr and `why` when the library (or this build) lacks them.
+std::unique_ptr<Platform> createOSMesaPlatform(std::string& why);
+std::unique_ptr<Platform> createEglPlatform(std::string& why);
+// `which` = "osmesa" or "egl", or "" for the default order: OSMesa, then EGL. Returns nullptr
+// when none works; `message` then says why, or, after a fallback, names the backend used.
+std::unique_ptr<Platform> createHeadlessPlatform(const std::string& which, std::string& message);
 
 }  // namespace p3d

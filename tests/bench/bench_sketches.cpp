@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,10 @@ bool runOnce(const std::string& exe, int frames, const char* plain, Run& r) {
       gotStats = true;
     char rend[256] = {};
     long draws = 0;
-    if (std::sscanf(line, "counters: triangles=%ld draw_calls=%ld renderer=\"%255[^\"]", &r.triangles, &draws, rend) >= 2)
-      r.renderer = rend;
+    if (std::sscanf(line, "counters: triangles=%ld draw_calls=%ld", &r.triangles, &draws) == 2) {
+      const char* at = std::strstr(line, "renderer=\"");
+      if (at && std::sscanf(at, "renderer=\"%255[^\"]", rend) == 1) r.renderer = rend;
+    }
   }
   return pclose(p) == 0 && gotStats;
 }

@@ -212,4 +212,10 @@ TEST(Options, ErrorsNameTheFlag) {
   EXPECT_FALSE(parseOptions(2, a4, o, err));
   const char* a5[] = {"s", "--frames", "0"};
   EXPECT_FALSE(parseOptions(3, a5, o, err));
+  const char* a6[] = {"s", "--backend", "egl"};
+  ASSERT_TRUE(parseOptions(3, a6, o, err)) << err;
+  EXPECT_EQ(o.backend, "egl");
+  const char* a7[] = {"s", "--backend=gl"};
+  EXPECT_FALSE(parseOptions(2, a7, o, err));
+  EXPECT_EQ(err.rfind("--backend", 0), 0u) << err;
 }

@@ -1,0 +1,44 @@
+// dynamic_library.h - opens a shared library at run time (dlopen), so that a headless
+// backend whose library is missing is a message, not a loader error before main().
+#pragma once
+#include <dlfcn.h>
+
+#include <cstdlib>
+
+#include <string>
+
+namespace p3d {
+
+class DynamicLibrary {
+ public:
+  // Tries each name in turn (e.g. "libOSMesa.so.8", "libOSMesa.so"), or only the file named
+  // by the environment variable `override` when it is set (a custom Mesa build, or a test
+  // of the missing-library path).
+  bool open(const char* override, std::initializer_list<const char*> names, std::string& error) {
+    std::string tried;
+    const char* forced = std::getenv(override);
+    std::initializer_list<const char*> only = {forced};
+    for (const char* n : (forced && *forced) ? only : names) {
+      handle_ = dlopen(n, RTLD_NOW | RTLD_LOCAL);
+      if (handle_) return true;
+      tried += std::string(tried.empty() ? "" : ", ") + n;
+    }
+    error = "cannot load " + tried;
+    return false;
+  }
+  ~DynamicLibrary() {
+    if (handle_) dlclose(handle_);
+  }
+  // Looks a function up by name; false (and `error` set) when it is missing.
+  template <class F>
+  bool get(F& fn, const char* name, std::string& error) {
+    fn = reinterpret_cast<F>(dlsym(handle_, name));
+    if (!fn) error = std::string("the library has no ") + name;
+    return fn != nullptr;
+  }
+
+ private:
+  void* handle_ = nullptr;
+};
+
+}  // namespace p3d
