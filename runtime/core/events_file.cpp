@@ -63,7 +63,8 @@ bool parseEvents(const std::string& text, const std::string& name,
     if (what == "mouse") {
       if (!args(2, 2, "mouse X Y")) return false;
       long x, y;
-      if (!parseWholeNumber(w[2], x) || !parseWholeNumber(w[3], y) || std::labs(x) > 1000000 || std::labs(y) > 1000000)
+      auto inRange = [](long v) { return v >= -1000000 && v <= 1000000; };  // (labs(LONG_MIN) overflows)
+      if (!parseWholeNumber(w[2], x) || !parseWholeNumber(w[3], y) || !inRange(x) || !inRange(y))
         return fail("mouse position must be two integers, got '" + w[2] + " " + w[3] + "'");
       e.type = EventType::MouseMove;
       e.x = int(x);

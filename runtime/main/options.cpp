@@ -41,7 +41,7 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
       size_t comma = v.find(',');
       long x, y;
       if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
-          std::labs(x) > 1000000 || std::labs(y) > 1000000) {
+          x < -1000000 || x > 1000000 || y < -1000000 || y > 1000000) {
         error = "--mouse needs X,Y (two whole numbers), got '" + v + "'";
         return false;
       }

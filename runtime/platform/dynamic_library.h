@@ -26,9 +26,8 @@ class DynamicLibrary {
     error = "cannot load " + tried;
     return false;
   }
-  ~DynamicLibrary() {
-    if (handle_) dlclose(handle_);
-  }
+  // Never dlclose(): GL drivers register atexit handlers and threads, and unloading them
+  // early crashes at exit; keeping them mapped also lets LeakSanitizer name their frames.
   // Looks a function up by name; false (and `error` set) when it is missing.
   template <class F>
   bool get(F& fn, const char* name, std::string& error) {

@@ -97,15 +97,19 @@ out=$("$bin/api_tour" --headless --frames 50 2>err.txt); rc=$?
 check "api_tour calls every API name, exits 0 via exit() at frame 7" '[ $rc -eq 0 ] && grep -q "^tour ok" <<<"$out" && grep -q "^no input" <<<"$out" && [ -s tour-0007.png ]'
 check "api_tour printed no warnings" '[ ! -s err.txt ] || ! grep -v "wrote api_tour.png" err.txt | grep -q .'
 
-# headless backends: OSMesa and EGL surfaceless give the same pixels (both llvmpipe here)
+# headless backends: OSMesa and EGL surfaceless give the same pixels (both llvmpipe here).
+# Under the sanitizer run, Mesa's EGL driver keeps ~112 bytes until exit from frames that
+# LeakSanitizer cannot name (so no suppression by name is possible): leak checks are off for
+# the EGL runs only; ASan's other checks stay on.
+egl_env="ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 for s in ambient specular shininess emissive; do
   "$bin/$s" --backend osmesa --frames 2 --mouse 300,100 --out "os-$s.png" 2>/dev/null
-  P3D_BACKEND=egl "$bin/$s" --frames 2 --mouse 300,100 --out "egl-$s.png" 2>/dev/null
+  env "$egl_env" P3D_BACKEND=egl "$bin/$s" --frames 2 --mouse 300,100 --out "egl-$s.png" 2>/dev/null
   check "$s: OSMesa and EGL frames are identical" '[ -s "os-$s.png" ] && cmp -s "os-$s.png" "egl-$s.png"'
 done
-out=$("$bin/emissive" --backend egl --frames 1 --counters --out e.png 2>/dev/null)
+out=$(env "$egl_env" "$bin/emissive" --backend egl --frames 1 --counters --out e.png 2>/dev/null)
 check "--backend egl really uses EGL" 'grep -q "backend=\"headless (EGL surfaceless)\"" <<<"$out"'
-err=$(P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
+err=$(env "$egl_env" P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
 check "without libOSMesa the default falls back to EGL with one notice" '[ $rc -eq 0 ] && [ -s fb.png ] && [ "$(grep -c "using EGL surfaceless" <<<"$err")" -eq 1 ]'
 err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
 check "with neither library: exit 1 and a message, no crash" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e none.png ]'

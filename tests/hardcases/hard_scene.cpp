@@ -1,0 +1,124 @@
+// hard_scene.cpp - one bad-input scene (or its fallback twin) per key, for test_hardcases.sh.
+//
+// The case is chosen by a key delivered with --events ("1 key a"): events at frame 1 arrive
+// before the first draw(), so every frame draws the chosen case. No key: a normal lit sphere.
+// Cases that must act in setup() (size()) are chosen by the environment variable HARD_SETUP,
+// because setup() runs before any event is delivered.
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "processing.h"
+
+static int sel = 0;  // the key of the case; 0 = default scene
+
+void setup() {
+  const char* s = std::getenv("HARD_SETUP");
+  std::string setupCase = s ? s : "";
+  if (setupCase == "size_twice") {
+    size(200, 150);
+    size(300, 300);  // ignored, one message
+  } else if (setupCase == "size_zero") {
+    size(0, 0);  // -> 100x100, one message
+  } else if (setupCase == "size_100") {
+    size(100, 100);
+  } else {
+    size(200, 150);
+  }
+  noStroke();
+}
+
+void keyPressed() { sel = key; }
+
+// The common start of every scene: background, no lights yet, origin at the centre.
+static void begin() {
+  background(32);
+  translate(width / 2.0f, height / 2.0f, 0);
+  fill(200, 120, 80);
+  specular(0);
+  shininess(1);
+  specularModel(PROCESSING_SPECULAR);
+  roughness(0.3f);
+}
+
+// Lit by one white point light with a specular component, for the highlight cases.
+static void specularLights() {
+  ambientLight(40, 40, 40);
+  lightSpecular(255);
+  pointLight(200, 200, 200, -60, -60, 120);
+  specular(255);
+}
+
+static void defaultSphere() {
+  lights();
+  sphere(50);
+}
+
+void draw() {
+  begin();
+  switch (sel) {
+    // sphereDetail below the minimum clamps silently to (3, 2)
+    case 'a': lights(); sphereDetail(0); sphere(50); break;
+    case 'b': lights(); sphereDetail(1); sphere(50); break;
+    case 'c': lights(); sphereDetail(2); sphere(50); break;
+    case 'd': lights(); sphereDetail(-7); sphere(50); break;
+    case 'e': lights(); sphereDetail(3, 2); sphere(50); break;
+    // sphereDetail above 720 -> 720, one message (small sphere: 720x720 is ~1M triangles)
+    case 'f': lights(); sphereDetail(10000); sphere(10); break;
+    case 'g': lights(); sphereDetail(INT_MAX); sphere(10); break;
+    case 'h': lights(); sphereDetail(720); sphere(10); break;
+    // radius 0 / NaN -> nothing drawn
+    case 'i': lights(); sphere(0); break;
+    case 'j': lights(); sphere(NAN); break;
+    case 'z': lights(); break;  // background only
+    // negative radius -> the same picture as the positive radius
+    case 'k': lights(); sphere(-50); break;
+    // scale(0) -> nothing; scale(1,1,0) -> a flat disc
+    case 'l': lights(); scale(0); sphere(50); break;
+    case 'm': lights(); scale(1, 1, 0); sphere(50); break;
+    // a directional light without direction adds no diffuse/specular
+    case 'n': lights(); directionalLight(255, 0, 0, 0, 0, 0); sphere(50); break;
+    // a 9th light is ignored
+    case 'p':
+    case 'q':
+      for (int i = 0; i < 8; i++)
+        pointLight(30, 30, 30, -100 + 25 * i, -60, 100);
+      if (sel == 'p') pointLight(255, 0, 0, 100, 0, 100);
+      sphere(50);
+      break;
+    // lightFalloff(0, 0, 0) -> (1, 0, 0)
+    case 'r':
+    case 's':
+      ambientLight(30, 30, 30);
+      if (sel == 'r') lightFalloff(0, 0, 0); else lightFalloff(1, 0, 0);
+      pointLight(255, 255, 255, -60, -60, 120);
+      sphere(50);
+      break;
+    // fill out of range clamps, NaN -> 0
+    case 't': lights(); fill(-50); sphere(50); break;
+    case 'u': lights(); fill(0); sphere(50); break;
+    case 'v': lights(); fill(300); sphere(50); break;
+    case 'w': lights(); fill(255); sphere(50); break;
+    case 'x': lights(); fill(NAN); sphere(50); break;
+    // shininess 0 (pow(0,0) = 1), 1, negative, negative from map(mouseX)
+    case 'y': specularLights(); shininess(0); sphere(50); break;
+    case 'A': specularLights(); shininess(1); sphere(50); break;
+    case 'B': specularLights(); shininess(-5); sphere(50); break;
+    case 'C': specularLights(); shininess(map(mouseX, 0, width, 0, 50)); sphere(50); break;
+    // popMatrix() without pushMatrix(): ignored
+    case 'D': popMatrix(); defaultSphere(); break;
+    // unknown specular model: the current one stays
+    case 'E': specularLights(); shininess(20); specularModel(PHONG_SPECULAR); specularModel(99); sphere(50); break;
+    case 'F': specularLights(); shininess(20); specularModel(PHONG_SPECULAR); sphere(50); break;
+    // roughness 0 / NaN -> 0.3
+    case 'G': specularLights(); specularModel(COOK_TORRANCE); roughness(0); sphere(50); break;
+    case 'H': specularLights(); specularModel(COOK_TORRANCE); roughness(0.3f); sphere(50); break;
+    case 'I': specularLights(); specularModel(COOK_TORRANCE); roughness(NAN); sphere(50); break;
+    // controls: the fallback comparisons above are not vacuous (each knob changes the picture)
+    case 'o': lights(); directionalLight(255, 0, 0, 0, 0, -1); sphere(50); break;
+    case 'J': specularLights(); specularModel(COOK_TORRANCE); roughness(0.05f); sphere(50); break;
+    case 'K': specularLights(); shininess(20); sphere(50); break;
+    default: defaultSphere(); break;
+  }
+}

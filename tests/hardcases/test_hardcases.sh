@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# Bad-input scenes rendered headless (hard_scene): each one must exit 0, give the documented
+# fallback picture (byte-identical to the same scene written with the fallback value), print
+# its message exactly once over a multi-frame run, and still draw the object where it should
+# be drawn (PNG bytes cannot be NaN: a NaN-poisoned object would vanish or go flat).
+# Usage: test_hardcases.sh BIN_DIR
+set -u
+bin=$(cd "$1" && pwd)
+exe="$bin/hard_scene"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+unset DISPLAY WAYLAND_DISPLAY
+
+passes=0; fails=0; known=0
+ok()  { passes=$((passes+1)); echo "ok   - $1"; }
+bad() { fails=$((fails+1)); echo "FAIL - $1"; }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+# A documented expectation the runtime does not meet yet: reported, not counted as a failure.
+known_fail() { if eval "$2"; then ok "$1 (was a known failure: now passes)"; else known=$((known+1)); echo "KNOWN-FAIL: $1 ($3)"; fi; }
+
+# ---- render everything first, two at a time (2 cores) ---------------------------------------
+# run NAME FRAMES KEY|- [HARD_SETUP] [extra flags...] -> NAME.png, NAME.err, NAME.rc
+run() {
+  local name=$1 frames=$2 k=$3 setup=${4:-}; shift 4 2>/dev/null || shift $#
+  local ev=/dev/null
+  if [ "$k" != - ]; then echo "1 key $k" > "$name.events"; ev=$name.events; fi
+  ( HARD_SETUP=$setup "$exe" --headless --frames "$frames" --events "$ev" --out "$name.png" "$@" \
+      2>"$name.err" >/dev/null; echo $? > "$name.rc" ) &
+  while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
+}
+# The three 720x720 spheres (~1M triangles, ~1-2 s a frame on llvmpipe) go first, 2 frames.
+run det10000 2 f
+run detmax   2 g
+run det720   2 h
+run default 5 -
+run bg      5 z
+for k in a b c d e; do run det_$k 5 $k; done
+run rad0 5 i;  run radnan 5 j;  run radneg 5 k
+run scale0 5 l; run scaleflat 5 m
+run dirzero 5 n
+run light9 5 p; run light8 5 q
+run falloff0 5 r; run falloff1 5 s
+run fillneg 5 t; run fill0 5 u; run fill300 5 v; run fill255 5 w; run fillnan 5 x
+run shine0 5 y; run shine1 5 A; run shineneg 5 B
+run shinemouse 5 C "" --mouse -500,0
+run popmatrix 5 D
+run model99 5 E; run modelphong 5 F
+run rough0 5 G; run rough03 5 H; run roughnan 5 I
+run ctl_dirlight 5 o; run ctl_rough 5 J; run ctl_model 5 K
+run size_twice 5 - size_twice
+run size_zero  5 - size_zero
+run size_100   5 - size_100
+wait
+
+# ---- helpers ---------------------------------------------------------------------------------
+exits0()  { [ "$(cat "$1.rc" 2>/dev/null)" = 0 ] && [ -s "$1.png" ]; }
+same()    { exits0 "$1" && exits0 "$2" && cmp -s "$1.png" "$2.png"; }
+differs() { exits0 "$1" && exits0 "$2" && ! cmp -s "$1.png" "$2.png"; }
+# exactly one stderr line containing the (fixed) text
+once()    { [ "$(grep -cF -- "$2" "$1.err")" -eq 1 ]; }
+# stderr holds nothing but the "wrote NAME.png" notice
+quiet()   { [ -z "$(grep -vF "hard_scene: wrote $1.png" "$1.err")" ]; }
+dims()    { od -An -tu1 -j16 -N8 "$1.png" | tr -s ' '; }
+
+# ---- the cases -------------------------------------------------------------------------------
+check "default scene renders, exit 0, silent" 'exits0 default && quiet default && differs default bg'
+
+# sphereDetail(0), (1), (2), (-7) == sphereDetail(3, 2), silently (PGraphics clamps silently)
+for k in a b c d; do
+  v=$(case $k in a) echo 0;; b) echo 1;; c) echo 2;; d) echo -7;; esac)
+  check "sphereDetail($v) == sphereDetail(3, 2), exit 0, no message" 'same det_$k det_e && quiet det_$k'
+done
+check "sphereDetail(3, 2) draws something (not background)" 'differs det_e bg'
+
+# sphereDetail(10000) and INT_MAX == 720, one message each
+check "sphereDetail(10000) == sphereDetail(720)" 'same det10000 det720'
+check "sphereDetail(10000): one message" 'once det10000 "sphereDetail(10000, 10000): more than 720 gives no new angles; using 720, 720"'
+check "sphereDetail(INT_MAX) == sphereDetail(720)" 'same detmax det720'
+check "sphereDetail(INT_MAX): one message" 'once detmax "sphereDetail(2147483647, 2147483647): more than 720 gives no new angles; using 720, 720"'
+check "sphereDetail(720): no message, sphere drawn" 'quiet det720 && differs det720 bg'
+
+# sphere radius
+check "sphere(0) == background only, no message" 'same rad0 bg && quiet rad0'
+check "sphere(NAN) == background only" 'same radnan bg'
+check "sphere(NAN): one message" 'once radnan "sphere(nan): the radius must be a finite number; not drawn"'
+check "sphere(-50) == sphere(50) (lit side stays outside), no message" 'same radneg default && quiet radneg'
+
+# scale
+check "scale(0) == background only" 'same scale0 bg'
+check "scale(1, 1, 0) draws a flat disc (not background, not the sphere)" 'exits0 scaleflat && differs scaleflat bg && differs scaleflat default'
+
+# lights
+check "directionalLight direction (0,0,0) == scene without that light" 'same dirzero default'
+check "directionalLight (0,0,0): one message" 'once dirzero "directionalLight(): the direction (0.000000, 0.000000, 0.000000) has no length; this light gives no diffuse or specular light"'
+check "9th pointLight == 8 lights" 'same light9 light8 && differs light8 bg'
+check "9th pointLight: one message" 'once light9 "pointLight(): can only create 8 lights; this one and any further lights in this frame are ignored"'
+check "8 lights: no message" 'quiet light8'
+check "lightFalloff(0,0,0) == lightFalloff(1,0,0)" 'same falloff0 falloff1 && differs falloff1 bg'
+check "lightFalloff(0,0,0): one message" 'once falloff0 "lightFalloff(0.000000, 0.000000, 0.000000): the coefficients must be >= 0 and not all 0; using (1, 0, 0)"'
+
+# fill (PGraphics.colorCalc clamps silently; NaN -> 0)
+check "fill(-50) == fill(0)" 'same fillneg fill0 && quiet fillneg'
+check "fill(300) == fill(255)" 'same fill300 fill255 && quiet fill300'
+check "fill(NAN) == fill(0)" 'same fillnan fill0 && quiet fillnan'
+check "fill(0) sphere is drawn (black on grey, not background)" 'differs fill0 bg'
+
+# shininess
+check "shininess(0) renders, differs from shininess(1) and from background" 'exits0 shine0 && differs shine0 shine1 && differs shine0 bg && quiet shine0'
+check "shininess(-5) == shininess(0)" 'same shineneg shine0'
+check "shininess(-5): one message" 'once shineneg "shininess(-5.000000): shininess must be 0..1000000; using 0.000000"'
+check "shininess(map(mouseX)) with --mouse -500,0 == shininess(0)" 'same shinemouse shine0'
+check "shininess(map(mouseX)) negative: one message" 'once shinemouse "shininess(-125.000000): shininess must be 0..1000000; using 0.000000" && [ "$(grep -c "shininess" shinemouse.err)" -eq 1 ]'
+
+# popMatrix without pushMatrix, every frame
+check "popMatrix() without push == without it" 'same popmatrix default'
+check "popMatrix() without push: one message over 5 frames" 'once popmatrix "popMatrix(): missing a pushMatrix() to go with it; ignored"'
+
+# size
+check "size() twice: the first wins (200x150, same picture)" 'same size_twice default && [ "$(dims size_twice)" = " 0 0 0 200 0 0 0 150" ]'
+check "size() twice: one message" 'once size_twice "size(300, 300) ignored: the sketch is already 200x150 (call size() once, first thing in setup())"'
+check "size(0, 0) == size(100, 100)" 'same size_zero size_100 && [ "$(dims size_zero)" = " 0 0 0 100 0 0 0 100" ]'
+check "size(0, 0): one message" 'once size_zero "size(0, 0): width and height must be 1..16384; using 100x100"'
+
+# shading extensions
+check "specularModel(99) keeps the current model" 'same model99 modelphong && differs modelphong bg'
+check "specularModel(99): one message" 'once model99 "specularModel(99): unknown model; keeping the current one"'
+check "roughness(0) == roughness(0.3)" 'same rough0 rough03 && differs rough03 bg'
+check "roughness(0): one message" 'once rough0 "roughness(0.000000): the value must be a positive number; using 0.300000"'
+check "roughness(NAN) == roughness(0.3)" 'same roughnan rough03'
+check "roughness(NAN): one message" 'once roughnan "roughness(nan): the value must be a positive number; using 0.300000"'
+check "roughness(0.3): no message" 'quiet rough03'
+
+# controls: a real red light, another roughness, the default model each change the picture
+check "control: a red directionalLight with a direction changes the picture" 'differs ctl_dirlight default'
+check "control: roughness(0.05) differs from roughness(0.3)" 'differs ctl_rough rough03'
+check "control: PHONG_SPECULAR differs from PROCESSING_SPECULAR" 'differs ctl_model modelphong'
+
+# no run may leave an error behind: every run exited 0
+allzero=1
+for f in *.rc; do [ "$(cat "$f")" = 0 ] || { allzero=0; echo "# ${f%.rc} exited $(cat "$f")"; }; done
+check "every run exits 0" '[ $allzero -eq 1 ]'
+
+[ $known -gt 0 ] && echo "# $known known failure(s), not counted"
+echo "hardcases: $passes passed, $fails failed"
+[ $fails -eq 0 ]
