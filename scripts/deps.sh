@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages this project needs, only those that are missing.
 # Non-interactive; waits for the dpkg lock instead of failing when another apt is running.
-# Usage: scripts/deps.sh [build|test]   (test adds Xvfb, xdotool and ImageMagick for window tests)
+# Usage: scripts/deps.sh [build|test|fuzz]   (test adds Xvfb, xdotool and ImageMagick for the
+# window tests; fuzz adds clang and its libFuzzer runtime)
 set -euo pipefail
 
 want=(build-essential cmake pkg-config
       libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev)
-if [ "${1:-build}" = "test" ]; then
-  want+=(xvfb xauth xdotool imagemagick x11-utils)
-fi
+case "${1:-build}" in
+  test) want+=(xvfb xauth xdotool imagemagick x11-utils) ;;
+  fuzz) want+=(clang libclang-rt-14-dev) ;;
+esac
 
 missing=()
 for p in "${want[@]}"; do
