@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
       lastCounters = c.renderer->counters;
       c.endFrame();
       afterDraw();
-      frameMs.push_back(msSince(t0));
+      if (opt.stats) frameMs.push_back(msSince(t0));  // 8 bytes a frame: only when asked for
       if (startupMs < 0) startupMs = msSince(gProcessStart);
       for (const std::string& p : saves) saveTo(p);
       if (outEveryFrame) saveTo(out);
