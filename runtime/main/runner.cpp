@@ -142,23 +142,32 @@ int main(int argc, char** argv) {
   c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
                  mousePressed, mouseReleased, mouseMoved, mouseDragged};
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
+    // A context can fail late: the library loads but gives no context, or one too old for
+    // GL 3.3. Each failure falls back one step (window -> headless; OSMesa -> EGL when no
+    // backend was asked for), with one notice saying why; the last one is an error (exit 1).
     std::string err;
-    if (!platform->open(w, h, name, err)) {
-      if (!platform->isWindow()) {
-        notice(name + ": " + err);
-        return nullptr;
-      }
+    auto tryOpen = [&]() -> std::unique_ptr<Renderer> {
+      if (!platform->open(w, h, name, err)) return nullptr;
+      return createGLRenderer(*platform, w, h, samples, err);
+    };
+    if (auto r = tryOpen()) return r;
+    if (platform->isWindow()) {
       notice(name + ": " + err + "; running headless");
       headless = true;
+      platform.reset();
       if (!openHeadless()) return nullptr;
-      if (!platform->open(w, h, name, err)) {
-        notice(name + ": " + err);
-        return nullptr;
+      if (auto r = tryOpen()) return r;
+    }
+    if (headlessKind.empty() && platform->name() == "headless (OSMesa)") {
+      std::string why;
+      if (auto egl = createEglPlatform(why)) {
+        notice(name + ": " + err + "; using EGL surfaceless");
+        platform = std::move(egl);
+        if (auto r = tryOpen()) return r;
       }
     }
-    auto r = createGLRenderer(*platform, w, h, samples, err);
-    if (!r) notice(name + ": " + err);
-    return r;
+    notice(name + ": " + err);
+    return nullptr;
   };
   double virtualMs = 0;  // headless clock: exactly 1000/frameRate per frame
   c.millisSource = [&]() -> int {

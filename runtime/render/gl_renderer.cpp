@@ -38,10 +38,7 @@ class GLRenderer final : public Renderer {
   GLRenderer(Platform& p) : platform_(p) {}
   ~GLRenderer() override {
     for (auto& [k, m] : meshes_) release(m);
-    GLuint fbos[] = {drawFbo_, resolveFbo_};
-    glDeleteFramebuffers(2, fbos);
-    GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
-    glDeleteRenderbuffers(3, rbs);
+    freeTargets();
   }
 
   bool init(int w, int h, int samples, std::string& error) {
@@ -50,8 +47,38 @@ class GLRenderer final : public Renderer {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     if (samples > maxSamples) samples = maxSamples;
-    multisampled_ = samples > 1;
+    // Colour and depth/stencil cost 4 + 4 bytes per sample, the resolve buffer 4 per pixel.
+    // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
+    // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
+    const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
+    double mib = double(w) * h * (8.0 * samples + 4) / (1 << 20);
+    if (samples > 1 && mib > kBufferBudgetMiB) {
+      warnOnce("size:samples", call + ": " + "multisampling would need at least " +
+                                   std::to_string(long(mib)) + " MB of buffers; drawing without it (as noSmooth())");
+      samples = 1;
+    }
+    if (!makeTargets(samples)) {
+      freeTargets();
+      if (samples == 1 || !makeTargets(1)) {
+        error = call + ": could not create a " + std::to_string(w) + "x" + std::to_string(h) +
+                " framebuffer (out of memory, or larger than this OpenGL allows)";
+        return false;
+      }
+      warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
+                                   "x multisampled buffers; drawing without multisampling");
+    }
+    if (!shaders_.init(error)) return false;
+    return true;
+  }
 
+  static constexpr double kBufferBudgetMiB = 1024;
+
+  // The draw target (multisampled when samples > 1) and the single-sample resolve target.
+  bool makeTargets(int samples) {
+    const int w = w_, h = h_;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    multisampled_ = samples > 1;
     glGenRenderbuffers(1, &resolveColor_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
@@ -76,12 +103,16 @@ class GLRenderer final : public Renderer {
     if (multisampled_) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, w, h);
     else glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, drawDepth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      error = "the " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer is not complete";
-      return false;
-    }
-    if (!shaders_.init(error)) return false;
-    return true;
+    bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    return complete && glGetError() == GL_NO_ERROR;
+  }
+
+  void freeTargets() {
+    GLuint fbos[] = {drawFbo_ == resolveFbo_ ? 0u : drawFbo_, resolveFbo_};
+    glDeleteFramebuffers(2, fbos);
+    GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
+    glDeleteRenderbuffers(3, rbs);
+    drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {

@@ -3,5 +3,8 @@ foreach(probe timing_probe throws_in_draw api_tour)
   add_executable(${probe} ${probe}.cpp)
   target_link_libraries(${probe} PRIVATE p3d)
 endforeach()
-add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+# a libOSMesa whose contexts fail, for the context-creation failure tests
+add_library(fake_osmesa SHARED fake_osmesa.cpp)
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                          $<TARGET_FILE:fake_osmesa>)
 set_tests_properties(cli PROPERTIES TIMEOUT 120)

@@ -3,6 +3,7 @@
 # deterministic headless output, atomic PNGs. Usage: test_cli.sh BIN_DIR
 set -u
 bin=$(cd "$1" && pwd)
+fake=${2:-}  # the failing libOSMesa (fake_osmesa), optional
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0; passes=0
@@ -121,6 +122,21 @@ err=$(P3D_BACKEND=metal "$bin/emissive" --frames 1 2>&1 >/dev/null); rc=$?
 check "bad P3D_BACKEND exits 2 naming it" '[ $rc -eq 2 ] && grep -q "P3D_BACKEND" <<<"$err"'
 err=$("$bin/emissive" --headless --backend window 2>&1 >/dev/null); rc=$?
 check "--headless with --backend window exits 2" '[ $rc -eq 2 ]'
+
+# a context that cannot be created: a libOSMesa that loads but fails late (tests/cli/fake_osmesa.cpp)
+if [ -n "$fake" ]; then
+  for m in nocontext nocurrent noprocs oldgl; do
+    msg=$(case $m in nocontext) echo "OSMesa could not create a GL 3.3 core context";;
+      nocurrent) echo "OSMesa could not make the context current";;
+      noprocs) echo "could not load the OpenGL functions";; oldgl) echo "OpenGL 3.3 is needed, the context has 2.1";; esac)
+    err=$(FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --backend osmesa --frames 1 --out "ctx-$m.png" 2>&1 >/dev/null); rc=$?
+    check "--backend osmesa, $m: exit 1, one message ($msg), no picture" '[ $rc -eq 1 ] && [ "$(grep -cF "$msg" <<<"$err")" -eq 1 ] && [ ! -e ctx-$m.png ]'
+    err=$(env "$egl_env" FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
+    check "default backend, $m: falls back to EGL with one notice, same picture" '[ $rc -eq 0 ] && [ "$(grep -cF "$msg; using EGL surfaceless" <<<"$err")" -eq 1 ] && cmp -s ctxfb-$m.png egl-emissive.png'
+  done
+  err=$(FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
+  check "no context anywhere: exit 1 naming the OSMesa failure, no picture" '[ $rc -eq 1 ] && grep -qF "OSMesa could not create a GL 3.3 core context" <<<"$err" && [ ! -e none2.png ]'
+fi
 
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]

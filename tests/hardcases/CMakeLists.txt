@@ -3,4 +3,4 @@
 add_executable(hard_scene hard_scene.cpp)
 target_link_libraries(hard_scene PRIVATE p3d)
 add_test(NAME hardcases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_hardcases.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-set_tests_properties(hardcases PROPERTIES TIMEOUT 180)
+set_tests_properties(hardcases PROPERTIES TIMEOUT 400)

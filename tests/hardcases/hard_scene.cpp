@@ -21,6 +21,8 @@ void setup() {
     size(300, 300);  // ignored, one message
   } else if (setupCase == "size_zero") {
     size(0, 0);  // -> 100x100, one message
+  } else if (setupCase == "size_huge") {
+    size(7400, 7400);  // 7400^2 * 20 bytes > the 1 GB budget: single-sampled
   } else if (setupCase == "size_100") {
     size(100, 100);
   } else {
@@ -119,6 +121,33 @@ void draw() {
     case 'o': lights(); directionalLight(255, 0, 0, 0, 0, -1); sphere(50); break;
     case 'J': specularLights(); specularModel(COOK_TORRANCE); roughness(0.05f); sphere(50); break;
     case 'K': specularLights(); shininess(20); sphere(50); break;
+    // huge radius: the eye is inside, the far wall lies past the far plane (cameraZ * 10)
+    case 'L': lights(); sphere(1e30f); break;
+    case 'T': lights(); sphere(3.4e38f); break;
+    case 'M': lights(); sphere(1e6f); break;
+    // the eye inside a sphere whose inside is in view: every pixel is the lit inside
+    case 'P': lights(); sphere(1000); break;
+    case 'U': lights(); translate(0, 0, 259.8f - 150); sphere(200); break;
+    // far from the origin: off screen, past the far plane, and far but in view (a small dot)
+    case 'N': lights(); translate(1e7f, 0, 0); sphere(50); break;
+    case 'O': lights(); translate(0, 0, -1e6f); sphere(50); break;
+    case 'Q': lights(); translate(0, 0, -800); sphere(50); break;
+    // behind the camera (eye at z = 259.8 looking toward -z)
+    case 'R': lights(); translate(0, 0, 400); sphere(50); break;
+    // negative scale: mirrored (odd) and point-reflected (even number of flips)
+    case 'S': lights(); scale(-1, 1, 1); sphere(50); break;
+    case 'V': lights(); scale(-1, -1, 1); sphere(50); break;
+    case 'W': lights(); scale(-1); sphere(50); break;
+    case 'X': lights(); rotateZ(PI); sphere(50); break;
+    // NaN / Inf in a transform, degenerate cameras and projections: the call is ignored
+    case 'Y': translate(NAN, 0, 0); defaultSphere(); break;
+    case 'Z': scale(INFINITY); defaultSphere(); break;
+    case '6': rotate(NAN); defaultSphere(); break;
+    case '1': camera(0, 0, 0, 0, 0, 0, 0, 1, 0); defaultSphere(); break;
+    case '2': camera(100, 75, 200, 100, 75, 0, 0, 0, 1); defaultSphere(); break;
+    case '3': perspective(0, 4 / 3.0f, 10, 1000); defaultSphere(); break;
+    case '4': perspective(PI / 3, 4 / 3.0f, 10, 5); defaultSphere(); break;
+    case '5': ortho(0, 0, 0, 0); defaultSphere(); break;
     default: defaultSphere(); break;
   }
 }

@@ -30,6 +30,7 @@ run() {
   while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
 }
 # The three 720x720 spheres (~1M triangles, ~1-2 s a frame on llvmpipe) go first, 2 frames.
+run size_big 2 - size_huge  # 7400x7400: ~8 s, 1.4 GB
 run det10000 2 f
 run detmax   2 g
 run det720   2 h
@@ -48,6 +49,11 @@ run popmatrix 5 D
 run model99 5 E; run modelphong 5 F
 run rough0 5 G; run rough03 5 H; run roughnan 5 I
 run ctl_dirlight 5 o; run ctl_rough 5 J; run ctl_model 5 K
+run radhuge 3 L; run radmax 3 T; run rad1e6 3 M; run inside 3 P; run inside2 3 U
+run far_x 3 N; run far_z 3 O; run far_dot 3 Q; run behind 3 R
+run mirror_x 3 S; run mirror_xy 3 V; run mirror_xyz 3 W; run rot_pi 3 X
+run translate_nan 3 Y; run scale_inf 3 Z; run rotate_nan 3 6
+run camera_eye 3 1; run camera_up 3 2; run persp_fov0 3 3; run persp_far 3 4; run ortho_empty 3 5
 run size_twice 5 - size_twice
 run size_zero  5 - size_zero
 run size_100   5 - size_100
@@ -61,6 +67,10 @@ differs() { exits0 "$1" && exits0 "$2" && ! cmp -s "$1.png" "$2.png"; }
 once()    { [ "$(grep -cF -- "$2" "$1.err")" -eq 1 ]; }
 # stderr holds nothing but the "wrote NAME.png" notice
 quiet()   { [ -z "$(grep -vF "hard_scene: wrote $1.png" "$1.err")" ]; }
+# the pixel at (x, y) as ImageMagick writes it, e.g. srgb(199,120,80)
+px()      { convert "$1.png" -format "%[pixel:p{$2,$3}]" info: 2>/dev/null; }
+# how many pixels differ between two pictures
+ndiff()   { compare -metric AE "$1.png" "$2.png" null: 2>&1; }
 dims()    { od -An -tu1 -j16 -N8 "$1.png" | tr -s ' '; }
 
 # ---- the cases -------------------------------------------------------------------------------
@@ -116,11 +126,51 @@ check "shininess(map(mouseX)) negative: one message" 'once shinemouse "shininess
 check "popMatrix() without push == without it" 'same popmatrix default'
 check "popMatrix() without push: one message over 5 frames" 'once popmatrix "popMatrix(): missing a pushMatrix() to go with it; ignored"'
 
+# huge radii, far and behind-camera spheres, the eye inside a sphere. The default camera of
+# this 200x150 sketch sits at z = 75 / tan(30 deg) = 129.9, near 12.99, far 1299.
+check "sphere(1e30): the eye is inside, the far wall is past the far plane: background, silent" 'same radhuge bg && quiet radhuge'
+check "sphere(3.4e38) (near FLT_MAX): background, silent" 'same radmax bg && quiet radmax'
+check "sphere(1e6): background, silent" 'same rad1e6 bg && quiet rad1e6'
+# Seen from inside, the wall faces the eye as back faces, lit with -N = toward the eye: the
+# centre pixel is fill * (ambient 0.5 + diffuse 0.5) = 200*0.5 + 200*0.5 -> 199 (float), as the
+# sphere's front at the centre.
+check "sphere(1000) around the eye covers every pixel" '[ "$(ndiff inside bg)" = 30000 ] && quiet inside'
+check "sphere(1000) around the eye: the centre pixel is the hand value (199,120,80)" '[ "$(px inside 100 75)" = "srgb(199,120,80)" ]'
+check "sphere(200) around the eye, off centre: covers every pixel" '[ "$(ndiff inside2 bg)" = 30000 ] && [ "$(px inside2 100 75)" = "srgb(199,120,80)" ]'
+check "translate(1e7, 0, 0): off screen, background, silent" 'same far_x bg && quiet far_x'
+check "translate(0, 0, -1e6): past the far plane, background" 'same far_z bg && quiet far_z'
+# at distance 929.9 a radius of 50 projects to 50 * 129.9 / 929.9 = 6.98 px: ~153 pixels
+check "translate(0, 0, -800): a dot of ~153 pixels (120..190)" 'n=$(ndiff far_dot bg); [ "$n" -ge 120 ] && [ "$n" -le 190 ]'
+check "a sphere behind the camera: background, silent" 'same behind bg && quiet behind'
+# negative scale: P3D picks the side by screen winding, so a mirrored sphere's outside is lit
+# as a back face (with -N): no diffuse from lights()'s light toward -z, ambient only:
+# 200 * 0.5 = 100 -> (100, 60, 40). Two flips are a rotation: the same picture.
+check "scale(-1, 1, 1): outside lit as a back face, centre = (100,60,40)" '[ "$(px mirror_x 100 75)" = "srgb(100,60,40)" ] && differs mirror_x bg && quiet mirror_x'
+check "scale(-1): the same, centre = (100,60,40)" '[ "$(px mirror_xyz 100 75)" = "srgb(100,60,40)" ] && quiet mirror_xyz'
+check "scale(-1, -1, 1) == rotateZ(PI) == the unscaled sphere" 'same mirror_xy rot_pi && same rot_pi default && quiet mirror_xy'
+check "default sphere: centre = (199,120,80) (hand value)" '[ "$(px default 100 75)" = "srgb(199,120,80)" ]'
+
+# NaN/Inf transforms and degenerate cameras/projections are ignored, with one message
+check "translate(NAN) ignored == default" 'same translate_nan default'
+check "translate(NAN): one message" 'once translate_nan "translate(nan, 0.000000, 0.000000): the values must be finite numbers; ignored"'
+check "scale(INFINITY) ignored == default" 'same scale_inf default'
+check "scale(INFINITY): one message" 'once scale_inf "scale(inf, inf, inf): the values must be finite numbers; ignored"'
+check "rotate(NAN) ignored == default, one message" 'same rotate_nan default && once rotate_nan "rotateZ(nan): the values must be finite numbers; ignored"'
+check "camera() with eye == centre ignored == default, one message" 'same camera_eye default && once camera_eye "camera(): the eye and the centre are the same point (0.000000, 0.000000, 0.000000); ignored"'
+check "camera() with up along the view ignored == default, one message" 'same camera_up default && once camera_up "camera(): the up vector (0.000000, 0.000000, 1.000000) has no length or is parallel to the view direction; ignored"'
+check "perspective(0, ...) ignored == default, one message" 'same persp_fov0 default && once persp_fov0 "perspective(0.000000, 1.333333, 10.000000, 1000.000000): needs 0 < fovy < PI, aspect > 0 and 0 < near < far; ignored"'
+check "perspective() with far < near ignored == default, one message" 'same persp_far default && once persp_far "): needs 0 < fovy < PI"'
+check "ortho(0, 0, 0, 0) ignored == default, one message" 'same ortho_empty default && once ortho_empty "ortho(0.000000, 0.000000, 0.000000, 0.000000, 0.000000, 1299.038086): left/right, bottom/top and near/far must differ; ignored"'
+
 # size
 check "size() twice: the first wins (200x150, same picture)" 'same size_twice default && [ "$(dims size_twice)" = " 0 0 0 200 0 0 0 150" ]'
 check "size() twice: one message" 'once size_twice "size(300, 300) ignored: the sketch is already 200x150 (call size() once, first thing in setup())"'
 check "size(0, 0) == size(100, 100)" 'same size_zero size_100 && [ "$(dims size_zero)" = " 0 0 0 100 0 0 0 100" ]'
 check "size(0, 0): one message" 'once size_zero "size(0, 0): width and height must be 1..16384; using 100x100"'
+
+# 7400^2 * (2 samples * 8 + 4) bytes = 1044 MB > the 1 GB buffer budget: single-sampled
+check "size(7400, 7400): drawn single-sampled at full size, exit 0" 'exits0 size_big && [ "$(dims size_big)" = " 0 0 28 232 0 0 28 232" ]'
+check "size(7400, 7400): one message" 'once size_big "size(7400, 7400): multisampling would need at least 1044 MB of buffers; drawing without it (as noSmooth())"'
 
 # shading extensions
 check "specularModel(99) keeps the current model" 'same model99 modelphong && differs modelphong bg'
@@ -138,7 +188,7 @@ check "control: PHONG_SPECULAR differs from PROCESSING_SPECULAR" 'differs ctl_mo
 
 # no run may leave an error behind: every run exited 0
 allzero=1
-for f in *.rc; do [ "$(cat "$f")" = 0 ] || { allzero=0; echo "# ${f%.rc} exited $(cat "$f")"; }; done
+for f in *.rc; do [ "$(cat "$f")" = 0 ] || { allzero=0; echo "# ${f%.rc} exited $(cat "$f"): $(head -c 400 "${f%.rc}.err")"; }; done
 check "every run exits 0" '[ $allzero -eq 1 ]'
 
 [ $known -gt 0 ] && echo "# $known known failure(s), not counted"
