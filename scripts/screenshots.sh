@@ -1,68 +1,46 @@
 #!/usr/bin/env bash
-# Regenerates every screenshot headless, each rendered by its own program:
-#   the README's sketch screenshots   docs/images/<sketch>.png
-#   the examples' screenshots         examples/<name>/<name>.png
+# Regenerates every screenshot headless, each rendered by its own program, as listed in
+# docs/screenshots.list (output, program, mouse position, keys).
 #
-#   scripts/screenshots.sh             # both
-#   scripts/screenshots.sh sketches    # only docs/images/
-#   scripts/screenshots.sh examples    # only examples/
+#   scripts/screenshots.sh              # all of them
+#   scripts/screenshots.sh PATTERN      # only outputs whose path contains PATTERN (e.g. examples/)
 #   BUILD_DIR=build-ex scripts/screenshots.sh   # build somewhere other than build/
 #
-# The mouse position of each shot is listed below: it is the light direction (or the
-# parameter) that shows the lesson. Headless runs are deterministic, so an unchanged
-# program gives the same PNG.
+# Headless runs are deterministic, so an unchanged program gives the same PNG; the test
+# tests/docs/test_screenshots.sh renders the same list and compares.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-what=${1:-all}
+pattern=${1:-}
 build=${BUILD_DIR:-build}
+list=docs/screenshots.list
 
-# sketch       mouse X,Y
-sketches=(
-  "ambient     300,100"
-  "specular    250,150"
-  "shininess   120,150"
-  "emissive    280,150"
-)
-# example                         mouse X,Y (the light comes from the mouse's side)
-examples=(
-  "fig13_03_phong                 220,80"
-  "fig13_04_blinn                 220,80"
-  "fig13_05_cook_torrance_metals  250,70"
-  "fig13_06_constant_vs_smooth    200,90"
-  "fig13_09_gouraud_vs_phong      420,60"
-  "all_models                     200,110"
-)
-
-targets=()
-[[ $what == all || $what == sketches ]] && for s in "${sketches[@]}"; do targets+=("${s%% *}"); done
-[[ $what == all || $what == examples ]] && for e in "${examples[@]}"; do targets+=("${e%% *}"); done
-if [[ ${#targets[@]} -eq 0 ]]; then
-  echo "usage: $0 [all|sketches|examples]" >&2
+entries=()
+while read -r out prog mouse keys; do
+  [[ -z $out || $out == \#* ]] && continue
+  [[ -n $pattern && $out != *"$pattern"* ]] && continue
+  entries+=("$out|$prog|$mouse|$keys")
+done <"$list"
+if [[ ${#entries[@]} -eq 0 ]]; then
+  echo "screenshots.sh: nothing in $list matches '$pattern'" >&2
   exit 2
 fi
+targets=$(for e in "${entries[@]}"; do IFS='|' read -r _ prog _ _ <<<"$e"; echo "$prog"; done | sort -u)
 
+scripts/deps.sh build
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" >/dev/null
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$(nproc)" --target $targets >/dev/null
 
-# shot NAME X,Y OUT.png (the program's own output is shown only when it fails)
-shot() {
-  local log
-  if ! log=$("$build"/bin/"$1" --headless --frames 1 --mouse "$2" --out "$3" 2>&1); then
-    printf '%s\nscreenshots.sh: %s failed\n' "$log" "$1" >&2
-    return 1
+events=$(mktemp)
+trap 'rm -f "$events"' EXIT
+n=0
+for e in "${entries[@]}"; do
+  IFS='|' read -r out prog mouse keys <<<"$e"
+  scripts/shot_events.sh $keys >"$events"
+  if ! log=$("$build/bin/$prog" --headless --frames 1 --mouse "$mouse" --events "$events" --out "$out" 2>&1); then
+    printf '%s\nscreenshots.sh: %s failed\n' "$log" "$prog" >&2
+    exit 1
   fi
-  echo "$3"
-}
-
-if [[ $what == all || $what == sketches ]]; then
-  for s in "${sketches[@]}"; do
-    read -r name mouse <<<"$s"
-    shot "$name" "$mouse" "docs/images/$name.png"
-  done
-fi
-if [[ $what == all || $what == examples ]]; then
-  for e in "${examples[@]}"; do
-    read -r name mouse <<<"$e"
-    shot "$name" "$mouse" "examples/$name/$name.png"
-  done
-fi
+  n=$((n + 1))
+  printf '[%d/%d] %s\n' "$n" "${#entries[@]}" "$out"
+done
