@@ -33,6 +33,8 @@ if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
 endif()
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
+# text(): FreeType rasterises the glyphs (Debian libfreetype-dev; font: fonts-dejavu-core).
+find_package(Freetype REQUIRED)
 
 set(P3D_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
@@ -56,7 +58,7 @@ add_custom_command(
 file(GLOB P3D_CORE_SOURCES CONFIGURE_DEPENDS runtime/core/*.cpp runtime/api/*.cpp)
 add_library(p3d_core STATIC ${P3D_CORE_SOURCES})
 target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
-target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG)
+target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG Freetype::Freetype)
 target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
 # --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------

@@ -6,7 +6,8 @@
 set -euo pipefail
 
 want=(build-essential cmake pkg-config
-      libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev)
+      libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev
+      libfreetype-dev fonts-dejavu-core)
 case "${1:-build}" in
   test) want+=(xvfb xauth xdotool imagemagick x11-utils) ;;
   fuzz) want+=(clang libclang-rt-14-dev) ;;

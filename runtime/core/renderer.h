@@ -34,6 +34,24 @@ struct Image {
   std::vector<uint8_t> rgba;
 };
 
+// text(): one 8-bit coverage texture holding every rasterised glyph (core/text_layout.cpp).
+// `version` changes whenever its texels change, so a renderer knows when to upload it.
+struct GlyphAtlas {
+  int width = 0, height = 0;
+  std::vector<uint8_t> alpha;  // row 0 first (v = 0)
+  uint64_t version = 0;
+};
+
+// One text() call: a quad per glyph, two triangles each, as x, y, z, u, v per vertex in object
+// space. Drawn unlit, in `color` times the atlas coverage, with no depth test (on top).
+struct GlyphBatch {
+  const GlyphAtlas* atlas = nullptr;
+  std::vector<float> vertices;  // 5 floats per vertex, 6 vertices per glyph
+  glm::mat4 modelview{1};
+  glm::mat4 projection{1};
+  glm::vec4 color{1};
+};
+
 struct FrameCounters {
   long triangles = 0, drawCalls = 0;
 };
@@ -46,6 +64,8 @@ class Renderer {
   // background(): clears colour and depth now.
   virtual void clear(glm::vec4 color) = 0;
   virtual void draw(const DrawCall& call) = 0;
+  // text(): textured glyph quads (see GlyphBatch).
+  virtual void drawGlyphs(const GlyphBatch& batch) = 0;
   // The picture so far, resolved from multisampling.
   virtual bool readPixels(Image& out) = 0;
   // End of a frame: resolve, then show it (window) or finish the GPU work (headless).

@@ -58,6 +58,19 @@ struct LightSet {
   std::array<Light, kMaxLights> light{};
 };
 
+// --- text() settings (textSize, textLeading, textAlign; see text_layout.h) ---
+// Processing's alignment constants (PConstants): LEFT 37, RIGHT 39, CENTER 3; TOP 101,
+// BOTTOM 102, BASELINE 0. processing.h defines the same values.
+enum TextAlignValue : int { kAlignLeft = 37, kAlignRight = 39, kAlignCenter = 3, kAlignTop = 101,
+                            kAlignBottom = 102, kAlignBaseline = 0 };
+
+struct TextStyle {
+  float size = 12;      // Processing's default text size
+  float leading = 0;    // textLeading(), used when leadingSet
+  bool leadingSet = false;  // false: Processing's (ascent + descent) * 1.275 at `size`
+  int alignX = kAlignLeft, alignY = kAlignBaseline;
+};
+
 struct State {
   int width = 100, height = 100;
   Material material;
@@ -70,6 +83,7 @@ struct State {
   float cameraFov = 0, cameraZ = 0, cameraNear = 0, cameraFar = 0;
   int sphereU = 0, sphereV = 0;  // 0 until first sphere(): then 30x30 (Processing's lazy default)
   glm::vec4 backgroundColor{204 / 255.0f, 204 / 255.0f, 204 / 255.0f, 1};
+  TextStyle text;  // persists across frames, as in Processing
 
   // size(): the default camera and perspective for w x h (PGraphicsOpenGL.setSize).
   void resize(int w, int h);

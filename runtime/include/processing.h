@@ -252,3 +252,33 @@ void println(const char* s);
 void println(double v);
 void println(int v);
 void print(const std::string& s);
+
+// ---------------------------------------------------------------------------------------------
+// Text (Processing's text(), drawn with FreeType and DejaVu Sans; see docs/porting-guide.md)
+//
+// Colour is the current fill() (noFill(): nothing drawn). Unlike P3D, text is drawn unlit and
+// on top of everything drawn before it in the frame (no depth test).
+// ---------------------------------------------------------------------------------------------
+constexpr int TOP = 101;
+constexpr int BOTTOM = 102;
+constexpr int BASELINE = 0;
+
+void text(const std::string& str, float x, float y);
+void text(const std::string& str, float x, float y, float z);
+void text(const char* str, float x, float y);
+void text(const char* str, float x, float y, float z);
+void text(char c, float x, float y);
+void text(char c, float x, float y, float z);
+void text(int num, float x, float y);  // as String.valueOf(num)
+void text(int num, float x, float y, float z);
+void text(float num, float x, float y);  // as Processing: nfs(num, 0, 3), e.g. " 3.142"
+void text(float num, float x, float y, float z);
+void textSize(float size);        // pixels at the default camera; default 12
+void textLeading(float leading);  // line spacing; textSize() resets it to 1.275 x (ascent + descent)
+void textAlign(int alignX);       // LEFT, CENTER, RIGHT
+void textAlign(int alignX, int alignY);  // and TOP, BOTTOM, CENTER, BASELINE
+float textWidth(const std::string& str);
+float textWidth(const char* str);
+float textWidth(char c);
+float textAscent();
+float textDescent();

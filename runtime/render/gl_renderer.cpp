@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "gl_text.h"
 #include "shader_cache.h"
 
 namespace p3d {
@@ -89,6 +90,7 @@ class GLRenderer final : public Renderer {
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     glViewport(0, 0, w_, h_);
+    text_.beginFrame();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -133,6 +135,12 @@ class GLRenderer final : public Renderer {
         glDrawElements(GL_LINES, sm.lineIndices, GL_UNSIGNED_INT, nullptr);
       }
     }
+  }
+
+  void drawGlyphs(const GlyphBatch& batch) override {
+    counters.drawCalls++;
+    counters.triangles += long(batch.vertices.size() / 15);
+    text_.draw(batch);
   }
 
   bool readPixels(Image& out) override {
@@ -250,6 +258,7 @@ class GLRenderer final : public Renderer {
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
   ShaderCache shaders_;
+  GlText text_;  // text() (gl_text.cpp)
 };
 
 }  // namespace

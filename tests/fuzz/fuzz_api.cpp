@@ -69,6 +69,12 @@ class CheckingRenderer : public p3d::Renderer {
         if (!std::isfinite(l.normal[k])) violation("light.normal", std::to_string(l.normal[k]));
     }
   }
+  void drawGlyphs(const p3d::GlyphBatch& b) override {
+    if (!b.atlas || b.vertices.empty() || b.vertices.size() % 30) violation("GlyphBatch without glyphs");
+    for (float v : b.vertices)
+      if (!std::isfinite(v)) violation("GlyphBatch vertex", std::to_string(v));
+    checkUnit(b.color, 4, "text colour");
+  }
   bool readPixels(p3d::Image& out) override {
     out.width = out.height = 1;
     out.rgba = {0, 0, 0, 255};

@@ -13,10 +13,12 @@ namespace p3d::fake {
 class RecordingRenderer : public Renderer {
  public:
   std::vector<DrawCall> draws;
+  std::vector<GlyphBatch> glyphs;  // text() calls
   int clears = 0, frames = 0, beginClears = 0;
   void beginFrame(bool clearColor, glm::vec4) override { beginClears += clearColor; }
   void clear(glm::vec4) override { clears++; }
   void draw(const DrawCall& dc) override { draws.push_back(dc); }
+  void drawGlyphs(const GlyphBatch& b) override { glyphs.push_back(b); }
   bool readPixels(Image& out) override {
     out.width = out.height = 1;
     out.rgba = {0, 0, 0, 255};
