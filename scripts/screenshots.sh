@@ -22,6 +22,7 @@ sketches=(
   "specular    250,150"
   "shininess   120,150"
   "emissive    280,150"
+  "materialProperties 0,0"   # the mouse only acts while dragging
 )
 # example                         mouse X,Y (the light comes from the mouse's side)
 examples=(

@@ -15,6 +15,7 @@
 //   UP / DOWN    change the value (colours by 5 in 0..255, shininess by 1 in 1..200)
 //   drag         the mouse's x sets the value (left = 0, right = 255 or 200)
 //   p            print the picked material as Processing calls, ready to paste
+//   l            turn lightSpecular(255) off and on: without it no material has a highlight
 #include "processing.h"
 
 // One material: the values of fill(), ambient(), specular(), emissive() and shininess().
@@ -36,6 +37,7 @@ Material materials[3] = {
 int selected = 0;     // which object: 0 metal, 1 plastic, 2 bulb
 char property = 's';  // f, a, s, e or h
 int channel = -1;     // 0 red, 1 green, 2 blue, -1 all three
+boolean isLightSpecular = true;
 
 // The colour being edited (nullptr for shininess).
 float* selectedColor(){
@@ -88,6 +90,7 @@ void keyPressed(){
     if(key == 'w') channel = -1;
     if(key == CODED && keyCode == UP) changeValue(property == 'h' ? 1 : 5, true);
     if(key == CODED && keyCode == DOWN) changeValue(property == 'h' ? -1 : -5, true);
+    if(key == 'l') isLightSpecular = !isLightSpecular;
     if(key == 'p'){
         println(std::string("// ") + materials[selected].name);
         println(calls(materials[selected]));
@@ -110,7 +113,7 @@ void valueLine(int i, char p, const std::string& s, float x, float y){
 
 void draw(){
     background(32);
-    lightSpecular(255, 255, 255);  // before the light: P3D's specular is 0 otherwise
+    if(isLightSpecular) lightSpecular(255, 255, 255);  // before the light: P3D's specular is 0 otherwise
     directionalLight(255, 255, 255, 1, 0.5, -0.5);
     ambientLight(64, 64, 64);
     for(int i = 0; i < 3; i++){
@@ -149,5 +152,7 @@ void draw(){
     fill(150);
     textAlign(CENTER);
     text("1 2 3 object   f a s e h property   r g b w channel   UP/DOWN or drag: value   p: print",
-         width / 2, height - 16);
+         width / 2, height - 34);
+    text(isLightSpecular ? "l: lightSpecular(255) is on" : "l: lightSpecular is off (0): no highlights",
+         width / 2, height - 14);
 }

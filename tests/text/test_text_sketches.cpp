@@ -291,4 +291,18 @@ TEST(MaterialProperties, MetalsHighlightFollowsItsSpecularColour) {
   EXPECT_GE(metal[1], 0.8 * 255);
 }
 
+TEST(MaterialProperties, WithoutLightSpecularThereIsNoHighlight) {
+  // Key l drops lightSpecular(255): the light's specular colour is then P3D's default 0, so
+  // the metal's brightest pixel is at most ambient * ambientLight + diffuse, whatever specular().
+  p3d::Image img;
+  std::string error;
+  ASSERT_TRUE(runSketch(P3D_MATERIAL_SKETCH, "--frames 3", "1 key l\n", "mp-nols", img, error)) << error;
+  const auto metal = brightest(img, 0);
+  const double mA[3] = {90, 70, 25};
+  for (int k = 0; k < 3; k++) {
+    EXPECT_LE(metal[k], mA[k] * kAmbientLight + mA[k] + 2) << "metal channel " << k;
+    EXPECT_GE(metal[k], mA[k] * 0.8) << "metal channel " << k;  // still lit (diffuse)
+  }
+}
+
 }  // namespace
