@@ -69,6 +69,23 @@ void draw() {
   box(10, 20, 30);
   popMatrix();
   resetMatrix();
+  // --- text ---
+  textSize(14);
+  textLeading(18);
+  textAlign(LEFT);
+  textAlign(CENTER, TOP);
+  text(std::string("tour\nok"), 10, 20);
+  text(std::string("z"), 10, 20, 1);
+  text("tour", 10, 20);
+  text("tour", 10, 20, 1);
+  text('t', 10, 20);
+  text('t', 10, 20, 1);
+  text(7, 10, 20);
+  text(7, 10, 20, 1);
+  text(0.5f, 10, 20);
+  text(0.5f, 10, 20, 1);
+  if (!(textWidth(std::string("ab")) > textWidth("a") && textWidth('a') > 0 && textAscent() > 0 && textDescent() > 0))
+    println("text metrics bad");
   float v = map(mouseX, 0, width, 0, 1) + constrain(5, 0, 3) + sq(2) + lerp(0, 1, 0.5f) + dist(0, 0, 3, 4) +
             dist(0, 0, 0, 1, 2, 2) + min(1, 2) + max(1.5f, 2) + min(1, 2, 3) + max(1, 2, 3) + abs(-1.0f) +
             sin(HALF_PI) + cos(0.0f) + tan(0.0f) + atan2(1.0f, 1.0f) + sqrt(4.0f) + pow(2.0f, 3.0f) +
