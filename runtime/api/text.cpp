@@ -102,7 +102,7 @@ void textLeading(float leading) {
   ctx().state.text.leadingSet = true;
 }
 
-void textAlign(int alignX) { textAlign(alignX, ctx().state.text.alignY); }
+void textAlign(int alignX) { textAlign(alignX, BASELINE); }  // as PGraphics.textAlign(int)
 void textAlign(int alignX, int alignY) {
   auto& t = ctx().state.text;
   if (alignX != LEFT && alignX != CENTER && alignX != RIGHT) {

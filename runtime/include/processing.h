@@ -275,7 +275,7 @@ void text(float num, float x, float y);  // as Processing: nfs(num, 0, 3), e.g. 
 void text(float num, float x, float y, float z);
 void textSize(float size);        // pixels at the default camera; default 12
 void textLeading(float leading);  // line spacing; textSize() resets it to 1.275 x (ascent + descent)
-void textAlign(int alignX);       // LEFT, CENTER, RIGHT
+void textAlign(int alignX);       // LEFT, CENTER, RIGHT (and BASELINE vertically)
 void textAlign(int alignX, int alignY);  // and TOP, BOTTOM, CENTER, BASELINE
 float textWidth(const std::string& str);
 float textWidth(const char* str);

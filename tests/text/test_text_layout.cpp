@@ -246,6 +246,9 @@ TEST_F(Text, BadAlignmentIsIgnored) {
   EXPECT_EQ(p3d::warnCount("textAlign:y"), 1);
   EXPECT_EQ(p3d::ctx().state.text.alignX, RIGHT);
   EXPECT_EQ(p3d::ctx().state.text.alignY, TOP);
+  textAlign(CENTER);  // PGraphics.textAlign(int): the vertical alignment goes back to BASELINE
+  EXPECT_EQ(p3d::ctx().state.text.alignX, CENTER);
+  EXPECT_EQ(p3d::ctx().state.text.alignY, BASELINE);
   textLeading(NAN);
   EXPECT_EQ(p3d::warnCount("textLeading:value"), 1);
   EXPECT_FALSE(p3d::ctx().state.text.leadingSet);
