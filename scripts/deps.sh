@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages this project needs, only those that are missing.
 # Non-interactive; waits for the dpkg lock instead of failing when another apt is running.
-# Usage: scripts/deps.sh [build|test|fuzz]   (test adds Xvfb, xdotool and ImageMagick for the
-# window tests; fuzz adds clang and its libFuzzer runtime)
+# Usage: scripts/deps.sh [build|test|fuzz]   (test adds Xvfb, xdotool, ImageMagick, xprop and
+# Xlib's headers (the close-button helper) for the window tests; fuzz adds clang and its
+# libFuzzer runtime)
 set -euo pipefail
 
 want=(build-essential cmake pkg-config
       libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev)
 case "${1:-build}" in
-  test) want+=(xvfb xauth xdotool imagemagick x11-utils) ;;
+  test) want+=(xvfb xauth xdotool imagemagick x11-utils libx11-dev) ;;
   fuzz) want+=(clang libclang-rt-14-dev) ;;
 esac
 

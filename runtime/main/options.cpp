@@ -60,6 +60,12 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
     } else if (a == "--events") {
       if (!need(o.events)) return false;
       if (o.events.empty()) { error = "--events needs a file name"; return false; }
+    } else if (a == "--record") {
+      if (!need(o.record)) return false;
+      if (o.record.empty()) { error = "--record needs a file name"; return false; }
+    } else if (a == "--frame-log") {
+      if (!need(o.frameLog)) return false;
+      if (o.frameLog.empty()) { error = "--frame-log needs a file name"; return false; }
     } else {
       error = "unknown option '" + std::string(argv[i]) + "'";
       return false;
@@ -89,11 +95,21 @@ options:
                      C is a character or UP DOWN LEFT RIGHT ENTER ESC TAB BACKSPACE
                      DELETE SPACE SHIFT CONTROL ALT. An event at frame F arrives before
                      the draw() in which frameCount == F; save writes after that draw().
+  --record FILE      write the input the sketch receives (window or --events), one line
+                     per event in the --events format above, with the frame it arrived
+                     in: '--headless --events FILE' replays it (millis() differs: headless
+                     time is virtual)
+  --frame-log FILE   for benchmarks: one line per drawn frame, 'frame=N mouseX=X mouseY=Y
+                     start_ns=S end_ns=E' (before draw(), after the frame is shown; system
+                     clock, as 'date +%s%N')
   --stats            print 'stats: frames=N startup_ms=S median_ms=M p90_ms=P' at exit
   --counters         print triangles and draw calls of the last frame at exit
   --help             this text
 
 Headless runs are deterministic: millis() advances exactly 1000/frameRate per frame.
+In a window, the title shows the frame rate ('sketch — 60.0 fps', twice a second); the
+window is not resizable, and if something resizes it the picture is letterboxed and
+mouseX/mouseY stay in sketch pixels.
 Exit codes: 0 success, 1 runtime failure (no GL context, unwritable output, a sketch
 error), 2 bad usage (the message names the flag or the events-file line).
 )";

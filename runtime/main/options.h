@@ -15,6 +15,8 @@ struct Options {
   std::string events;      // --events FILE
   bool stats = false;      // --stats: one timing line at exit
   bool counters = false;   // --counters: triangles and draw calls of the last frame
+  std::string record;      // --record FILE: write the input received, in --events format
+  std::string frameLog;    // --frame-log FILE: one timing line per frame (benchmarks)
 };
 
 // Parses argv. On a usage error returns false and sets `error` to a one-line message that

@@ -22,16 +22,17 @@ __attribute__((weak)) void mouseDragged();
 #include <cstdlib>
 #include <exception>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "../core/context.h"
+#include "../core/event_record.h"
 #include "../core/events_file.h"
 #include "../core/input.h"
 #include "../core/message.h"
 #include "../platform/platform.h"
 #include "../render/gl_renderer.h"
 #include "options.h"
+#include "pacing.h"
 #include "processing.h"
 
 namespace {
@@ -167,6 +168,25 @@ int main(int argc, char** argv) {
 
   if (opt.hasMouse) setInitialMouse(opt.mouseX, opt.mouseY);
 
+  // --- live-window extras (issue 6): --record, --frame-log, the frame rate in the title ---
+  EventRecorder recorder;
+  if (!opt.record.empty() && !recorder.open(opt.record, error)) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), error.c_str());
+    return 1;
+  }
+  std::FILE* frameLog = nullptr;
+  if (!opt.frameLog.empty() && !(frameLog = std::fopen(opt.frameLog.c_str(), "w"))) {
+    std::fprintf(stderr, "%s: --frame-log: cannot write %s\n", name.c_str(), opt.frameLog.c_str());
+    return 1;
+  }
+  auto wallNs = []() {  // the system clock, as `date +%s%N` reads it
+    return (long long)std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::system_clock::now().time_since_epoch()).count();
+  };
+  FramePacer pacer;
+  Clock::time_point titleAt = Clock::now();
+  // --- end of live-window extras ---
+
   // Frame 0: setup().
   frameCount = 0;
   bool failed = !guarded("setup", c.callbacks.setup, name);
@@ -204,6 +224,7 @@ int main(int argc, char** argv) {
       InputEvent& e = queue[i];
       // A scripted press has no position: it happens where the mouse is.
       if (i >= fromWindow && e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;
+      if (recorder.isOpen()) recorder.write(tick, e);
       deliver(e);
       if (c.exitRequested) break;
     }
@@ -215,6 +236,7 @@ int main(int argc, char** argv) {
     if (drawNow) {
       frameCount++;
       Clock::time_point t0 = Clock::now();
+      const long long startNs = frameLog ? wallNs() : 0;
       beforeDraw();
       c.beginFrame();
       failed = !guarded("draw", c.callbacks.draw, name);
@@ -222,6 +244,11 @@ int main(int argc, char** argv) {
       lastCounters = c.renderer->counters;
       c.endFrame();
       afterDraw();
+      if (frameLog) {
+        std::fprintf(frameLog, "frame=%d mouseX=%d mouseY=%d start_ns=%lld end_ns=%lld\n", frameCount, ::mouseX,
+                     ::mouseY, startNs, wallNs());
+        std::fflush(frameLog);  // read while the sketch runs
+      }
       if (opt.stats) frameMs.push_back(msSince(t0));  // 8 bytes a frame: only when asked for
       if (startupMs < 0) startupMs = msSince(gProcessStart);
       for (const std::string& p : saves) saveTo(p);
@@ -233,9 +260,15 @@ int main(int argc, char** argv) {
       virtualMs += periodMs;
       c.frameTimeAvg = 0.95 * c.frameTimeAvg + 0.05 * (periodMs / 1000.0);
     } else {
-      double spent = msSince(frameStart);
-      if (spent < periodMs) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(periodMs - spent));
+      pacer.wait(periodMs);  // frames start on a grid of deadlines (pacing.h: no drift)
       c.frameTimeAvg = 0.95 * c.frameTimeAvg + 0.05 * (msSince(frameStart) / 1000.0);
+      // The frame rate in the title, twice a second (a title change is an X round trip).
+      if (msSince(titleAt) >= 500) {
+        titleAt = Clock::now();
+        char fps[32];
+        std::snprintf(fps, sizeof fps, "%.1f fps", double(frameRate()));
+        platform->setTitle(name + " \u2014 " + fps);
+      }
     }
     if (c.exitRequested) break;
     if (frames > 0 && tick >= frames) break;
@@ -252,6 +285,8 @@ int main(int argc, char** argv) {
     std::printf("counters: triangles=%ld draw_calls=%ld backend=\"%s\" renderer=\"%s\"\n", lastCounters.triangles,
                 lastCounters.drawCalls, platform->name().c_str(), c.renderer->description().c_str());
   std::fflush(stdout);
+  recorder.close();
+  if (frameLog) std::fclose(frameLog);
   c.renderer.reset();
   platform.reset();
   return (failed || saveFailed) ? 1 : 0;

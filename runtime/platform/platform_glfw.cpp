@@ -3,19 +3,23 @@
 // Implemented features
 //  [X] GL 3.3 core context in a window titled with the sketch name
 //  [X] mouse move/drag/press/release in sketch pixels (window resizes and high-DPI scaling
-//      are undone, so mouseX/mouseY stay in size() units); moves that GLFW 3.3 on X11
+//      are undone through window_map.h, so mouseX/mouseY stay in size() units; the picture
+//      is letterboxed the same way); moves that GLFW 3.3 on X11
 //      loses (onto the top-left pixel, and back from it) are recovered; buttons other
 //      than left/right/middle report mouseButton 0
 //  [X] keys as Processing reports them: key = character or CODED, keyCode = java.awt code;
 //      auto-repeat dropped; the character comes from GLFW's char callback (shift, layout)
 //  [X] the close button ends the sketch
-//  [ ] pacing (the runner sleeps to frameRate(); swap interval is 0)
+//  [X] not resizable by the user, as Processing's default window (a window manager or
+//      `xdotool windowsize` can still resize it: mouse and picture follow)
+//  [X] pacing: the runner keeps frameRate() deadlines (swap interval 0, no vsync wait)
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
 
 #include "../include/processing.h"
 #include "platform.h"
+#include "window_map.h"
 
 namespace p3d {
 
@@ -55,7 +59,7 @@ class GlfwPlatform final : public Platform {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SAMPLES, 0);  // we multisample in our own framebuffer
     glfwWindowHint(GLFW_DEPTH_BITS, 0);
-    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);  // Processing: surface.setResizable(false)
     window_ = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
     if (!window_) {
       error = "GLFW could not open a " + std::to_string(w) + "x" + std::to_string(h) +
@@ -134,14 +138,14 @@ class GlfwPlatform final : public Platform {
       lastX_ = x;
       lastY_ = y;
     }
-    // Cursor positions are in screen coordinates of the window; scale them to sketch pixels
+    // Cursor positions are in screen coordinates of the window; map them to sketch pixels
     // so that a resized or high-DPI window still reports size() units.
-    int ww = 1, wh = 1;
+    int ww = 0, wh = 0, fw = 0, fh = 0;
     glfwGetWindowSize(window_, &ww, &wh);
+    glfwGetFramebufferSize(window_, &fw, &fh);
     InputEvent e;
     e.type = type;
-    e.x = int(x * sketchW_ / (ww > 0 ? ww : 1));
-    e.y = int(y * sketchH_ / (wh > 0 ? wh : 1));
+    windowToSketch(x, y, ww, wh, fw, fh, sketchW_, sketchH_, e.x, e.y);
     e.button = button;
     pending_.push_back(e);
   }

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "../platform/window_map.h"
 #include "shader_cache.h"
 
 namespace p3d {
@@ -162,10 +163,18 @@ class GLRenderer final : public Renderer {
       resolve();
       int fw = 0, fh = 0;
       platform_.framebufferSize(fw, fh);
+      // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
+      // mapping shares. Black bars; GL's rows count from the bottom.
+      Viewport v = fitViewport(w_, h_, fw, fh);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      glBlitFramebuffer(0, 0, w_, h_, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT,
-                        (fw == w_ && fh == h_) ? GL_NEAREST : GL_LINEAR);
+      if (v.w != fw || v.h != fh) {
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      const int y0 = fh - (v.y + v.h);
+      glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
+                        (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
       platform_.swap();
       glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     } else {

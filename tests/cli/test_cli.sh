@@ -122,5 +122,21 @@ check "bad P3D_BACKEND exits 2 naming it" '[ $rc -eq 2 ] && grep -q "P3D_BACKEND
 err=$("$bin/emissive" --headless --backend window 2>&1 >/dev/null); rc=$?
 check "--headless with --backend window exits 2" '[ $rc -eq 2 ]'
 
+# --record / --frame-log (issue 6): a headless run records the scripted input; replaying the
+# recording gives the same picture; bad paths are one message and exit 1.
+printf '2 mouse 300 100\n3 key l\n4 press RIGHT\n5 release RIGHT\n6 key a\n7 save rec-a.png\n' >rec-in.events
+"$bin/ambient" --headless --events rec-in.events --record rec.events --frame-log rec.frames 2>/dev/null; rc=$?
+check "--record writes the input with its frames (no save lines)" '[ $rc -eq 0 ] && [ "$(grep -v "^#" rec.events | tr "\n" "|")" = "2 mouse 300 100|3 keydown l|3 keyup l|4 press RIGHT|5 release RIGHT|6 keydown a|6 keyup a|" ]'
+check "--frame-log: one line per frame with the mouse and two times" '[ "$(grep -cE "^frame=[0-9]+ mouseX=-?[0-9]+ mouseY=-?[0-9]+ start_ns=[0-9]+ end_ns=[0-9]+$" rec.frames)" -eq 7 ] && grep -q "^frame=7 mouseX=300 mouseY=100 " rec.frames'
+printf '7 save rec-b.png\n' >>rec.events
+"$bin/ambient" --headless --events rec.events 2>/dev/null
+check "replaying a recording gives the same picture" '[ -s rec-a.png ] && cmp -s rec-a.png rec-b.png'
+err=$("$bin/ambient" --headless --frames 1 --record /nonexistent/dir/r.events 2>&1 >/dev/null); rc=$?
+check "unwritable --record exits 1 naming it" '[ $rc -eq 1 ] && [ "$(wc -l <<<"$err")" -eq 1 ] && grep -q -- "--record" <<<"$err"'
+err=$("$bin/ambient" --headless --frames 1 --frame-log /nonexistent/dir/f.log 2>&1 >/dev/null); rc=$?
+check "unwritable --frame-log exits 1 naming it" '[ $rc -eq 1 ] && grep -q -- "--frame-log" <<<"$err"'
+err=$("$bin/ambient" --record 2>&1 >/dev/null); rc=$?
+check "--record without a file exits 2" '[ $rc -eq 2 ] && grep -q -- "--record" <<<"$err"'
+
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]
