@@ -42,6 +42,7 @@ fi
 window_init
 
 FLOG=/dev/null  # the running sketch's --frame-log
+REC=/dev/null   # and its --record file
 FMARK=0
 fmark() { FMARK=$(wc -l <"$FLOG"); }
 # wait_frame ERE: a --frame-log line after the mark matches, then two more frames are shown
@@ -59,16 +60,30 @@ wait_frame() {
     sleep 0.02
   done
 }
-# live EXE ARGS...: start a chapter sketch in the window with a frame log.
+# live EXE ARGS...: start a chapter sketch in the window with a frame log and a --record
+# file (REC: tells in which frame a key arrived).
 live() {
   local exe=$1
   shift
-  LOG=$work/$exe.out FLOG=$work/$exe.frames
+  LOG=$work/$exe.out FLOG=$work/$exe.frames REC=$work/$exe.rec
   : >"$FLOG"
   FMARK=0
   xdo mousemove 1000 740
-  start_sketch "$bin/$exe" --frame-log "$FLOG" "$@"
+  start_sketch "$bin/$exe" --frame-log "$FLOG" --record "$REC" "$@"
   wait_frame 'frame=3 '
+}
+# press_key K: xdotool taps K; waits until the sketch got its release (REC names the frame
+# it arrived in) and that frame and two more are shown.
+press_key() {
+  local before start=$SECONDS f
+  before=$(wc -l <"$REC")
+  fmark
+  xdo key "$1"
+  until f=$(tail -n +"$((before + 1))" "$REC" | sed -n "s/^\([0-9]*\) keyup $1\$/\1/p" | head -n 1) && [ -n "$f" ]; do
+    ((SECONDS - start >= WAIT)) && fail "key $1 never reached the sketch (--record: $(tail -n 3 "$REC" | tr '\n' '|'))"
+    sleep 0.02
+  done
+  wait_frame "frame=$f "
 }
 # point X Y: move the pointer to window pixel (X, Y) and wait until draw() has seen it.
 point() {
@@ -153,12 +168,8 @@ test_keys() {
   local keys="" k state expect_dark expect_red rgb maxred
   for k in - a l a l; do
     if [ "$k" != - ]; then
-      fmark
-      xdo key "$k"
+      press_key "$k"
       keys+="$k "
-      local f
-      f=$(( $(tail -n 1 "$FLOG" | sed 's/^frame=\([0-9]*\).*/\1/') ))
-      wait_frame "frame=$((f + 2)) "
     fi
     shot "$work/ambient-keys-$k-${#keys}.png"
     case "$keys" in
@@ -191,13 +202,7 @@ test_keys() {
   point 300 150
   local on
   for on in 1 0 1; do
-    if [ "$on" != 1 ] || [ -e "$work/emissive-0.png" ]; then
-      fmark
-      xdo key e
-      local f
-      f=$(( $(tail -n 1 "$FLOG" | sed 's/^frame=\([0-9]*\).*/\1/') ))
-      wait_frame "frame=$((f + 2)) "
-    fi
+    if [ "$on" != 1 ] || [ -e "$work/emissive-0.png" ]; then press_key e; fi
     shot "$work/emissive-$on.png"
     read -r r g b <<<"$(rgb_at "$work/emissive-$on.png" 126 224)"
     say "emissive, emission $on: pixel (126,224) = ($r $g $b)"
