@@ -93,6 +93,18 @@ class GlfwPlatform final : public Platform {
       self(win)->onKey(k, action);
     });
     glfwSetCharCallback(window_, [](GLFWwindow* win, unsigned int cp) { self(win)->onChar(cp); });
+    // Sizes are kept from GLFW's callbacks (each glfwGet*Size is an X round trip); they
+    // arrive in order with the pointer events, so a move after a resize maps with the new size.
+    glfwGetWindowSize(window_, &winW_, &winH_);
+    glfwGetFramebufferSize(window_, &fbW_, &fbH_);
+    glfwSetWindowSizeCallback(window_, [](GLFWwindow* win, int w, int h) {
+      self(win)->winW_ = w;
+      self(win)->winH_ = h;
+    });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* win, int w, int h) {
+      self(win)->fbW_ = w;
+      self(win)->fbH_ = h;
+    });
     return true;
   }
 
@@ -115,7 +127,10 @@ class GlfwPlatform final : public Platform {
     awaitingChar_ = -1;  // an index into pending_: never valid across polls
   }
   bool closeRequested() const override { return glfwWindowShouldClose(window_); }
-  void framebufferSize(int& w, int& h) const override { glfwGetFramebufferSize(window_, &w, &h); }
+  void framebufferSize(int& w, int& h) const override {
+    w = fbW_;
+    h = fbH_;
+  }
   void swap() override { glfwSwapBuffers(window_); }
   void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
 
@@ -140,12 +155,9 @@ class GlfwPlatform final : public Platform {
     }
     // Cursor positions are in screen coordinates of the window; map them to sketch pixels
     // so that a resized or high-DPI window still reports size() units.
-    int ww = 0, wh = 0, fw = 0, fh = 0;
-    glfwGetWindowSize(window_, &ww, &wh);
-    glfwGetFramebufferSize(window_, &fw, &fh);
     InputEvent e;
     e.type = type;
-    windowToSketch(x, y, ww, wh, fw, fh, sketchW_, sketchH_, e.x, e.y);
+    windowToSketch(x, y, winW_, winH_, fbW_, fbH_, sketchW_, sketchH_, e.x, e.y);
     e.button = button;
     pending_.push_back(e);
   }
@@ -186,6 +198,7 @@ class GlfwPlatform final : public Platform {
 
   GLFWwindow* window_ = nullptr;
   int sketchW_ = 0, sketchH_ = 0;
+  int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;  // window (screen units), framebuffer (pixels)
   std::vector<InputEvent> pending_;
   int awaitingChar_ = -1;
   int heldChar_[512] = {};
