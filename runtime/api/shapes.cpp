@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "../core/auto_detail.h"
 #include "../core/context.h"
 #include "../core/message.h"
 #include "processing.h"
@@ -76,17 +77,24 @@ void sphereDetail(int ures, int vres) {
   }
   ctx().state.sphereU = d.u;
   ctx().state.sphereV = d.v;
+  ctx().state.sphereAutoTarget = 0;  // a fixed detail ends sphereDetailAuto()
 }
 
 void sphere(float r) {
   auto& s = ctx().state;
-  if (s.sphereU < 3 || s.sphereV < 2) sphereDetail(30);  // Processing's lazy default
+  const bool autoDetail = s.sphereAutoTarget > 0;
+  if (!autoDetail && (s.sphereU < 3 || s.sphereV < 2)) sphereDetail(30);  // Processing's lazy default
   if (!std::isfinite(r)) {
     p3d::warnOnce("sphere:radius", "sphere(" + std::to_string(r) + "): the radius must be a finite number; not drawn");
     return;
   }
   if (r == 0) return;  // every vertex at the centre: nothing to see
-  const p3d::Mesh& mesh = p3d::sphereMesh(s.sphereU, s.sphereV);
+  int u = s.sphereU, v = s.sphereV;
+  if (autoDetail) {  // extension: see sphere_auto.cpp
+    u = v = p3d::sphereAutoDetailFor(r);
+    p3d::setLastAutoSphereDetail(u);
+  }
+  const p3d::Mesh& mesh = p3d::sphereMesh(u, v);
   // Positions scale by r; normals use the modelview alone (Processing sets them unscaled, so a
   // negative radius mirrors the mesh and its winding and the lit side stays outside).
   glm::mat4 objectToEye = glm::scale(s.modelview, glm::vec3(r));

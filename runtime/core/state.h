@@ -69,6 +69,7 @@ struct State {
   std::vector<glm::mat4> matrixStack;
   float cameraFov = 0, cameraZ = 0, cameraNear = 0, cameraFar = 0;
   int sphereU = 0, sphereV = 0;  // 0 until first sphere(): then 30x30 (Processing's lazy default)
+  float sphereAutoTarget = 0;    // extension sphereDetailAuto(target): > 0 while it is on
   glm::vec4 backgroundColor{204 / 255.0f, 204 / 255.0f, 204 / 255.0f, 1};
 
   // size(): the default camera and perspective for w x h (PGraphicsOpenGL.setSize).

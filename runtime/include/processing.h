@@ -157,6 +157,13 @@ void refractiveIndex(float n, float k);   // a conductor, the same in every chan
 void refractiveIndex(float nr, float ng, float nb, float kr, float kg, float kb);
 void metal(int which);                    // IRON, ALUMINIUM, GOLD, SILVER, COPPER
 
+// Automatic sphere detail (extension; docs/speed-vs-error.md): every later sphere() picks the
+// smallest detail whose error inside the silhouette stays under maxError 8-bit levels RMSE
+// (default 0.5) for its size on screen and the current shadingMethod(). sphereDetail() turns
+// it off again; without either call Processing's 30 x 30 is used, as always.
+void sphereDetailAuto();
+void sphereDetailAuto(float maxError);
+
 // ---------------------------------------------------------------------------------------------
 // 3D shapes
 // ---------------------------------------------------------------------------------------------
