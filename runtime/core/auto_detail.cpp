@@ -12,10 +12,11 @@ namespace {
 
 // RMSE inside the silhouette ~ A (pi / d)^p in 8-bit levels (the tessellation's part), fitted
 // to build/bin/speed-vs-error's sweep of the chapter scenes (docs/speed-vs-error.md):
-// A (pi/d)^-p measured in the asymptotic range was 60..150 for flat shading (p = 1),
-// 85..150 for Phong shading (p = 2), 145..200 for Gouraud without a sharp highlight and
-// ~2,800 (shininess 250) to ~6,000 (Phong's R.V at shininess 250) with one (p = 2). These
-// constants sit at or above the largest of them.
+// A (pi/d)^-p measured in the asymptotic range was 60..210 for flat shading (p = 1; it needs
+// more than 256 for half a level in every chapter scene, so the cap decides), 85..150 for Phong
+// shading (p = 2; 300 for the Blinn model's terminator step at shininess 1, not modelled),
+// 145..210 for Gouraud without a sharp highlight and ~2,800 (shininess 250) to ~6,000 (Phong's
+// R.V at shininess 250) with one (p = 2), which 3 * steepness covers.
 struct ErrorModel {
   double a, p;
 };

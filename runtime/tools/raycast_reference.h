@@ -79,9 +79,9 @@ double eyeZ(int height);
 Vec3 rayDirection(int width, int height, double sx, double sy);
 // The unclamped colour (0..1 per channel) of eye-space point P with unit outward normal N.
 Vec3 shade(const SceneSpec& scene, const SphereSpec& sphere, const Vec3& P, const Vec3& N);
-// The radius in pixels of a sphere's outline seen by the default camera (exact for a sphere
-// centred on the view axis; the outline of an off-axis sphere is an ellipse whose minor
-// semi-axis is this): f r / sqrt(D^2 - r^2), f = eyeZ, D = distance from the eye.
+// The radius in pixels of a sphere's outline seen by the default camera: f r / sqrt(D^2 - r^2),
+// f = eyeZ, D = distance from the eye. Exact for a sphere centred on the view axis; off the
+// axis the outline is an ellipse a little larger (by about 1 / cos of the angle off the axis).
 double projectedRadius(const SceneSpec& scene, const SphereSpec& sphere);
 
 }  // namespace p3d::raycast

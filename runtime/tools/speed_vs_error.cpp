@@ -5,7 +5,8 @@
 // One headless GL context in this process. For each chapter scene (mouse at the centre),
 // reflection model, shading method and sphere detail (and once with sphereDetailAuto()), it
 // draws the scene for a warm-up frame and N timed frames (each frame timed from the start of
-// draw() to the end of the GPU work, as the runner's --stats), reads the last one back, draws
+// draw() to the end of the GPU work, as the runner's --stats), in 3 passes over the whole sweep
+// (the median of the passes' medians is reported), reads the first pass's picture back, draws
 // the same geometry unlit to get its coverage, and compares with the ray-cast reference
 // (raycast_reference.h). Output: DIR/results.csv, DIR/<scene>-<model>.svg, DIR/summary.md
 // (docs/speed-vs-error.md explains them). Exit codes: 0 done, 1 runtime failure (no GL
@@ -32,9 +33,6 @@
 #include "sve_report.h"
 #include "sve_scenes.h"
 
-// The runtime's library expects a sketch's draw(); this tool drives the context itself.
-void draw() {}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -52,8 +50,9 @@ const char* const kUsage =
     "(error against time, Pareto front marked) and DIR/summary.md. Progress goes to stderr.\n"
     "\n"
     "  --out DIR    where to write (created if missing)\n"
-    "  --quick      a small sweep (details 6..96 and 256, 1 timed frame), for tests\n"
-    "  --frames N   timed frames per configuration (default 15, --quick 1)\n"
+    "  --quick      a small sweep (details 6..96 and 256, 1 pass of 1 timed frame), for tests\n"
+    "  --frames N   timed frames per configuration and pass (default 5 in each of 3 passes;\n"
+    "               --quick: 1 in 1 pass)\n"
     "  --help       this text\n"
     "\n"
     "Exit codes: 0 done, 1 runtime failure (no GL context, unwritable DIR), 2 bad usage.\n";
@@ -154,7 +153,7 @@ int main(int argc, char** argv) {
     }
   }
   if (opt.out.empty()) return usageError("--out DIR is required");
-  const int frames = opt.frames > 0 ? opt.frames : (opt.quick ? 1 : 15);
+  const int frames = opt.frames > 0 ? opt.frames : (opt.quick ? 1 : 5);
 
   // The output directory, checked before any work.
   std::error_code ec;
@@ -199,14 +198,20 @@ int main(int argc, char** argv) {
   const float autoTarget = 0.5f;
   const auto scenes = sve::chapterScenes();
   const size_t groups = scenes.size() * sve::models().size();
+  // The machine may be shared: the sweep runs `passes` times, and a configuration's median is
+  // the median of its passes' medians (as bench_sketches does with its runs), so that a burst
+  // of other work slows one pass of a configuration, not its result. Pictures and errors are
+  // deterministic: they are taken in the first pass.
+  const int passes = opt.quick ? 1 : 3;
   std::vector<sve::Row> rows;
+  std::vector<std::vector<double>> passMedians, allFrames;  // per row
   const Clock::time_point start = Clock::now();
-  size_t group = 0;
+  size_t done = 0;
 
-  // Draws one configuration: a warm-up frame, `frames` timed ones, the picture, the coverage.
-  auto run = [&](const raycast::SceneSpec& scene, const raycast::Image& ref, int model, int method,
-                 int detail, sve::Row& row) -> bool {
-    std::vector<double> ms;
+  // Times one configuration: a warm-up frame, then `frames` timed ones. With `measure`, also
+  // reads the picture back, draws the coverage and compares with the reference.
+  auto run = [&](const raycast::SceneSpec& scene, const raycast::Image* ref, int model, int method,
+                 int detail, sve::Row& row, std::vector<double>& ms) -> bool {
     for (int f = 0; f <= frames; f++) {
       const Clock::time_point t0 = Clock::now();
       c.state.material = Material();  // each frame starts from a fresh sketch's material
@@ -217,6 +222,7 @@ int main(int argc, char** argv) {
       if (f > 0) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     row.detail = detail > 0 ? detail : lastAutoSphereDetail();
+    if (!ref) return true;
     Image picture, mask;
     if (!c.renderer->readPixels(picture)) return false;
     c.state.material = Material();
@@ -230,40 +236,55 @@ int main(int argc, char** argv) {
       writePng(tag + "-gl.png", picture, err);
       writePng(tag + "-mask.png", mask, err);
     }
-    row.medianMs = percentile(ms, 0.5);
-    row.p90Ms = percentile(ms, 0.9);
-    compare(picture, mask, ref, row);
+    compare(picture, mask, *ref, row);
     return true;
   };
 
-  for (const auto& scene0 : scenes) {
-    for (const auto& model : sve::models()) {
-      const Clock::time_point g0 = Clock::now();
-      const raycast::SceneSpec scene = sve::withModel(scene0, model.model);
-      const raycast::Image ref = raycast::render(scene);
-      for (const auto& method : sve::methods()) {
-        std::vector<int> list = details;
-        list.push_back(0);  // 0: sphereDetailAuto(autoTarget)
-        for (int d : list) {
-          sve::Row row;
-          row.scene = scene.name;
-          row.model = model.name;
-          row.method = method.name;
-          row.mode = d > 0 ? "fixed" : "auto";
-          if (!run(scene, ref, model.model, method.method, d, row)) {
-            std::fprintf(stderr, "speed-vs-error: cannot read the frame back\n");
-            return 1;
+  for (int pass = 0; pass < passes; pass++) {
+    size_t index = 0;  // row index within the pass
+    size_t group = 0;
+    for (const auto& scene0 : scenes) {
+      for (const auto& model : sve::models()) {
+        const Clock::time_point g0 = Clock::now();
+        const raycast::SceneSpec scene = sve::withModel(scene0, model.model);
+        raycast::Image ref;
+        if (pass == 0) ref = raycast::render(scene);
+        for (const auto& method : sve::methods()) {
+          std::vector<int> list = details;
+          list.push_back(0);  // 0: sphereDetailAuto(autoTarget)
+          for (int d : list) {
+            if (pass == 0) {
+              sve::Row row;
+              row.scene = scene.name;
+              row.model = model.name;
+              row.method = method.name;
+              row.mode = d > 0 ? "fixed" : "auto";
+              rows.push_back(row);
+              passMedians.emplace_back();
+              allFrames.emplace_back();
+            }
+            std::vector<double> ms;
+            if (!run(scene, pass == 0 ? &ref : nullptr, model.model, method.method, d, rows[index], ms)) {
+              std::fprintf(stderr, "speed-vs-error: cannot read the frame back\n");
+              return 1;
+            }
+            passMedians[index].push_back(percentile(ms, 0.5));
+            allFrames[index].insert(allFrames[index].end(), ms.begin(), ms.end());
+            index++;
           }
-          rows.push_back(row);
         }
+        group++, done++;
+        const double spent = std::chrono::duration<double>(Clock::now() - start).count();
+        const double eta = spent / done * double(groups * passes - done);
+        std::fprintf(stderr, "speed-vs-error: pass %d/%d [%zu/%zu] %s / %s: %.1f s, ETA %s\n", pass + 1, passes,
+                     group, groups, scene.name.c_str(), model.name,
+                     std::chrono::duration<double>(Clock::now() - g0).count(), minutes(eta).c_str());
       }
-      group++;
-      const double spent = std::chrono::duration<double>(Clock::now() - start).count();
-      const double eta = spent / group * double(groups - group);
-      std::fprintf(stderr, "speed-vs-error: [%zu/%zu] %s / %s: %.1f s, ETA %s\n", group, groups,
-                   scene.name.c_str(), model.name,
-                   std::chrono::duration<double>(Clock::now() - g0).count(), minutes(eta).c_str());
     }
+  }
+  for (size_t i = 0; i < rows.size(); i++) {
+    rows[i].medianMs = percentile(passMedians[i], 0.5);
+    rows[i].p90Ms = percentile(allFrames[i], 0.9);
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -277,6 +298,7 @@ int main(int argc, char** argv) {
   sve::SummaryInfo info;
   info.autoTarget = autoTarget;
   info.frames = frames;
+  info.passes = passes;
   info.seconds = seconds;
   info.device = device;
   info.quick = opt.quick;

@@ -39,7 +39,7 @@ bool writePlot(const std::string& path, const std::vector<Row>& rows, const std:
 
 struct SummaryInfo {
   double autoTarget = 0.5;
-  int frames = 0;
+  int frames = 0, passes = 1;
   double seconds = 0;
   std::string device;
   bool quick = false;

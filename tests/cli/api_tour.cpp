@@ -62,6 +62,11 @@ void draw() {
   sphereDetail(12, 8);
   noStroke();
   sphere(20);
+  sphereDetailAuto();  // extension: the detail follows the sphere's size on screen
+  sphere(20);
+  sphereDetailAuto(1.0f);
+  sphere(20);
+  sphereDetail(12, 8);
   stroke(0);
   noFill();
   box(30);

@@ -14,4 +14,7 @@ target_link_libraries(test_sve_sweep PRIVATE GTest::gtest_main)
 target_compile_options(test_sve_sweep PRIVATE ${P3D_WARNINGS})
 target_compile_definitions(test_sve_sweep PRIVATE P3D_SPEED_VS_ERROR="$<TARGET_FILE:speed_vs_error>")
 add_dependencies(test_sve_sweep speed_vs_error)
-gtest_discover_tests(test_sve_sweep TEST_PREFIX "sve." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+# One CTest test for the whole program: its cases share one --quick sweep (about 20 s), which
+# per-case discovery would run once per case.
+add_test(NAME sve.sweep COMMAND test_sve_sweep)
+set_tests_properties(sve.sweep PROPERTIES TIMEOUT 300)
