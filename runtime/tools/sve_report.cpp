@@ -147,19 +147,24 @@ bool writePlot(const std::string& path, const std::vector<Row>& rows, const std:
   s << "<line x1=\"" << L << "\" y1=\"" << py(1) << "\" x2=\"" << W - R << "\" y2=\"" << py(1)
     << "\" stroke=\"#888\" stroke-dasharray=\"5,4\"/><text x=\"" << W - R - 4 << "\" y=\"" << py(1) - 4
     << "\" text-anchor=\"end\" fill=\"#666\">1 level</text>\n";
+  // A line through the points, as separate segments (some SVG renderers, ImageMagick's among
+  // them, close an open <polyline> or <path>).
+  auto segments = [&](const std::vector<const Row*>& pts, const std::string& style) {
+    std::ostringstream d;
+    for (size_t i = 1; i < pts.size(); i++)
+      d << "<line x1=\"" << px(pts[i - 1]->medianMs) << "\" y1=\"" << py(yv(pts[i - 1])) << "\" x2=\""
+        << px(pts[i]->medianMs) << "\" y2=\"" << py(yv(pts[i])) << "\" " << style << "/>\n";
+    return d.str();
+  };
   // The Pareto front, then the points, each method a line through its details.
   const auto front = paretoFront(rs);
-  s << "<polyline fill=\"none\" stroke=\"#000\" stroke-width=\"2.5\" stroke-opacity=\"0.35\" points=\"";
-  for (const Row* r : front) s << px(r->medianMs) << ',' << py(yv(r)) << ' ';
-  s << "\"/>\n";
+  s << segments(front, "stroke=\"#999\" stroke-width=\"3\"");
   for (const char* m : {"flat", "gouraud", "phong"}) {
     std::vector<const Row*> line;
     for (const Row* r : rs)
       if (r->method == m && r->mode == "fixed") line.push_back(r);
     std::sort(line.begin(), line.end(), [](const Row* a, const Row* b) { return a->detail < b->detail; });
-    s << "<polyline fill=\"none\" stroke=\"" << methodColor(m) << "\" stroke-width=\"1\" points=\"";
-    for (const Row* r : line) s << px(r->medianMs) << ',' << py(yv(r)) << ' ';
-    s << "\"/>\n";
+    s << segments(line, std::string("stroke=\"") + methodColor(m) + "\" stroke-width=\"1\"");
   }
   for (const Row* r : rs) {
     const bool onFront = std::find(front.begin(), front.end(), r) != front.end();
@@ -183,7 +188,7 @@ bool writePlot(const std::string& path, const std::vector<Row>& rows, const std:
     << "<text x=\"" << W - R + 28 << "\" y=\"" << ly + 4 << "\">sphereDetailAuto</text>\n";
   ly += 18;
   s << "<line x1=\"" << W - R + 10 << "\" y1=\"" << ly << "\" x2=\"" << W - R + 26 << "\" y2=\"" << ly
-    << "\" stroke=\"#000\" stroke-width=\"2.5\" stroke-opacity=\"0.35\"/><text x=\"" << W - R + 28 << "\" y=\""
+    << "\" stroke=\"#999\" stroke-width=\"3\"/><text x=\"" << W - R + 28 << "\" y=\""
     << ly + 4 << "\">Pareto front</text>\n";
   s << "<text x=\"" << W - R + 10 << "\" y=\"" << ly + 22 << "\" font-size=\"9\" fill=\"#555\">labels: detail</text>\n";
   s << "</svg>\n";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "chapter_scenes.h"
 #include "core/auto_detail.h"
@@ -121,6 +122,8 @@ TEST(Raycast, AgreesWithTheRasterisingReferenceAtHighDetail) {
         sum += e * e, n++, worst = std::max(worst, e);
       }
     }
+  std::printf("ray-cast vs rasterised reference: RMSE %.4f, max %.4f levels, %ld pixels of coverage mismatch\n",
+              n ? std::sqrt(sum / n) : 0.0, worst, mismatch);
   EXPECT_LE(mismatch, 20);  // the chords are 0.013 px inside the outline at detail 200
   ASSERT_GT(n, 30000);
   EXPECT_LT(std::sqrt(sum / n), 0.1);
