@@ -1,6 +1,7 @@
 #include "png_io.h"
 
 #include <png.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,7 +11,12 @@
 namespace p3d {
 
 bool writePng(const std::string& path, const Image& img, std::string& error) {
-  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  // A file is written to a temporary name and renamed, so no reader ever sees half a PNG. A
+  // device or pipe (--out /dev/null, /dev/stdout, a FIFO) is written in place: renaming onto
+  // it would replace the device node itself (run as root, /dev/null would become a file).
+  struct stat st;
+  const bool inPlace = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  const std::string tmp = inPlace ? path : path + ".tmp" + std::to_string(getpid());
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) {
     error = "cannot write " + path + ": " + std::strerror(errno);
@@ -35,13 +41,13 @@ bool writePng(const std::string& path, const Image& img, std::string& error) {
   }
   png_destroy_write_struct(&png, &info);
   if (std::fclose(f) != 0) ok = false;
-  if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (ok && !inPlace && std::rename(tmp.c_str(), path.c_str()) != 0) {
     error = "cannot write " + path + ": " + std::strerror(errno);
     std::remove(tmp.c_str());
     return false;
   }
   if (!ok) {
-    std::remove(tmp.c_str());
+    if (!inPlace) std::remove(tmp.c_str());
     error = "cannot write " + path + ": PNG encoding failed";
   }
   return ok;

@@ -154,5 +154,14 @@ check "unwritable --frame-log exits 1 naming it" '[ $rc -eq 1 ] && grep -q -- "-
 err=$("$bin/ambient" --record 2>&1 >/dev/null); rc=$?
 check "--record without a file exits 2" '[ $rc -eq 2 ] && grep -q -- "--record" <<<"$err"'
 
+# --out onto a pipe or device is written in place, never replaced by a renamed file (renaming
+# onto /dev/null as root turned it into a plain file)
+mkfifo out.fifo
+timeout 20 cat out.fifo >fifo-copy.png &  # never blocks the suite, even if the fix is undone
+"$bin/emissive" --headless --frames 1 --out out.fifo 2>/dev/null; rc=$?
+wait
+check "--out onto a FIFO: written through it, still a FIFO" '[ $rc -eq 0 ] && [ -p out.fifo ] && [ "$(od -An -c -N4 fifo-copy.png | tr -d " ")" = "211PNG" ]'
+check "--out /dev/null leaves /dev/null a device" '"$bin/emissive" --headless --frames 1 --out /dev/null 2>/dev/null && [ -c /dev/null ]'
+
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -112,9 +112,11 @@ TEST(Pacing, WaitKeepsTheAverageRate) {
   auto t0 = PaceClock::now();
   for (int i = 0; i < 20; i++) p.wait(5);
   double ms = duration<double, std::milli>(PaceClock::now() - t0).count();
-  // 20 periods of 5 ms. Never shorter; a loaded machine can make it longer (not asserted
-  // tightly: speed is measured in tests/bench/latency.sh, not here).
-  EXPECT_GE(ms, 99.0);
+  // 20 periods of 5 ms on a grid that began before t0: the first wait above may return up to
+  // a period late (t0 then lies up to 5 ms after its grid point), so the bound is 19 periods.
+  // Never shorter; a loaded machine can make it longer (not asserted: speed is measured in
+  // tests/bench/latency.sh, not here).
+  EXPECT_GE(ms, 19 * 5.0 - 0.01);
 }
 
 // Each recorded line parses back (events_file.h) into the event that was recorded.
