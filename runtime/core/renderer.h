@@ -6,11 +6,13 @@
 // runtime/render; tests use a recording renderer that just stores the calls.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "immediate.h"
 #include "mesh.h"
 #include "state.h"
 
@@ -26,6 +28,9 @@ struct DrawCall {
   LightSet lights;          // lights.enabled == false: unlit (fill colour as is)
   bool cullBackFaces = false;  // safe only when the eye cannot see the inside (see shapes.cpp)
   bool allTerms = false;       // evaluate every term of every light, as Processing's one shader
+  // beginShape()/line()/point(): geometry for this draw only (mesh, if set, points into its
+  // `fill`; strokeMesh is null). Shared so that a recorded DrawCall keeps it alive.
+  std::shared_ptr<const ImmediateGeometry> immediate;
 };
 
 // RGBA8, rows top to bottom.

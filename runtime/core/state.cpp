@@ -34,6 +34,8 @@ void State::beginFrame() {
   lights = LightSet{};
   currentFalloff = {1, 0, 0};
   currentLightSpecular = {0, 0, 0};
+  normal = {0, 0, 1};     // PGraphicsOpenGL.setGLSettings
+  shape = State::Shape{};  // a beginShape() left open by the last frame is dropped
 }
 
 void State::setCamera(glm::vec3 eye, glm::vec3 center, glm::vec3 up) {

@@ -71,6 +71,27 @@ struct State {
   int sphereU = 0, sphereV = 0;  // 0 until first sphere(): then 30x30 (Processing's lazy default)
   glm::vec4 backgroundColor{204 / 255.0f, 204 / 255.0f, 204 / 255.0f, 1};
 
+  // --- beginShape()/vertex()/line()/point() (api/vertex_shapes.cpp) ---
+  float strokeWeight = 1;          // persists across frames (PGraphics default 1)
+  glm::vec3 normal{0, 0, 1};       // the current normal(): (0, 0, 1) at each frame start
+  struct ShapeVertex {
+    glm::vec3 position, normal;
+    glm::vec4 fill, stroke;        // the fill and stroke current at this vertex() call
+    glm::vec3 ambient;             // k_a at this vertex (follows fill until ambient())
+    float strokeWeight;
+  };
+  struct Shape {
+    bool open = false;
+    int kind = 0;                  // processing.h POLYGON, TRIANGLES, ...
+    int normalCalls = 0;           // Processing's normalMode: 0 AUTO, 1 SHAPE, 2+ VERTEX
+    std::vector<ShapeVertex> vertices;
+  } shape;
+  struct Style {                   // pushStyle()/popStyle()
+    Material material;
+    float strokeWeight;
+  };
+  std::vector<Style> styleStack;
+
   // size(): the default camera and perspective for w x h (PGraphicsOpenGL.setSize).
   void resize(int w, int h);
   // beginDraw (setGLSettings): modelview = camera, lights off, falloff and lightSpecular reset.

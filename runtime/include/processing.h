@@ -252,3 +252,36 @@ void println(const char* s);
 void println(double v);
 void println(int v);
 void print(const std::string& s);
+
+// ---------------------------------------------------------------------------------------------
+// Vertex shapes, lines and points (P3D semantics: strokes and points are never lit)
+// ---------------------------------------------------------------------------------------------
+// beginShape() kinds and endShape() modes (PConstants values)
+constexpr int POINTS = 3;
+constexpr int LINES = 5;
+constexpr int TRIANGLES = 9;
+constexpr int TRIANGLE_STRIP = 10;
+constexpr int TRIANGLE_FAN = 11;
+constexpr int QUADS = 17;
+constexpr int QUAD_STRIP = 18;
+constexpr int POLYGON = 20;
+constexpr int OPEN = 1;
+constexpr int CLOSE = 2;
+
+void beginShape();          // POLYGON (concave ones too)
+void beginShape(int kind);
+void vertex(float x, float y);
+void vertex(float x, float y, float z);
+void normal(float nx, float ny, float nz);  // the normal for the vertices that follow
+void endShape();
+void endShape(int mode);    // CLOSE joins the last vertex to the first (the outline)
+void line(float x1, float y1, float x2, float y2);
+void line(float x1, float y1, float z1, float x2, float y2, float z2);
+void point(float x, float y);
+void point(float x, float y, float z);
+void strokeWeight(float weight);  // in pixels, default 1
+// Multiplies the modelview by this matrix, given row by row as Processing's n00 ... n33.
+void applyMatrix(float n00, float n01, float n02, float n03, float n10, float n11, float n12, float n13,
+                 float n20, float n21, float n22, float n23, float n30, float n31, float n32, float n33);
+void pushStyle();  // saves fill, stroke, strokeWeight and the material (see porting guide)
+void popStyle();

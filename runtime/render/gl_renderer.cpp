@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "gl_immediate.h"
 #include "shader_cache.h"
 
 namespace p3d {
@@ -97,6 +98,7 @@ class GLRenderer final : public Renderer {
     glFrontFace(GL_CW);
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
+    immediate_.beginFrame();
     if (clearColor) {
       clear(color);
     } else {
@@ -110,6 +112,10 @@ class GLRenderer final : public Renderer {
   }
 
   void draw(const DrawCall& dc) override {
+    if (dc.immediate) {  // beginShape(), line(), point(): buffers of its own (gl_immediate.cpp)
+      immediate_.draw(dc, shaders_, counters, w_, h_);
+      return;
+    }
     const Material& m = dc.material;
     counters.drawCalls++;
     const GpuMesh& gm = upload(*dc.mesh);
@@ -250,6 +256,7 @@ class GLRenderer final : public Renderer {
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
   ShaderCache shaders_;
+  ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
 };
 
 }  // namespace

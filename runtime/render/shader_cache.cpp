@@ -116,6 +116,8 @@ Program link(const std::string& vs, const std::string& fs, const std::string& wh
   p.iorK = loc("iorK");
   p.displacement = loc("displacement");
   p.strokeColor = loc("strokeColor");
+  p.viewport = loc("viewport");
+  p.roundPoints = loc("roundPoints");
   return p;
 }
 
@@ -124,11 +126,13 @@ const char* kHeader = "#version 330 core\n";
 }  // namespace
 
 std::string variantKey(const DrawCall& dc) {
-  if (!dc.lights.enabled) return "unlit";
+  const bool vertexColors = dc.immediate != nullptr;  // beginShape(): k_d and k_a per vertex
+  if (!dc.lights.enabled) return vertexColors ? "unlit vc" : "unlit";
   const char methods[] = {'F', 'G', 'P'};  // flat, Gouraud, Phong shading
   std::string key = std::string("lit ") + (dc.cullBackFaces ? "1s " : "2s ") + methods[int(dc.material.shadingMethod)] +
                     (dc.allTerms ? "*" : std::to_string(int(dc.material.specularModel)));
   if (dc.allTerms) key += " all";
+  if (vertexColors) key += " vc";
   for (int i = 0; i < dc.lights.count; i++) {
     SlotTerms t = terms(dc.lights.light[size_t(i)], dc.material, dc.allTerms);
     if (!t.ambient && !t.diffuse && !t.specular) continue;
@@ -149,6 +153,8 @@ std::string lightBlocks(const DrawCall& dc) {
 
 bool ShaderCache::init(std::string&) {
   line_ = link(std::string(kHeader) + glsl::p3d_line_vert, std::string(kHeader) + glsl::p3d_line_frag, "line");
+  stroke_ = link(std::string(kHeader) + glsl::p3d_stroke_vert, std::string(kHeader) + glsl::p3d_vcolor_frag, "stroke");
+  point_ = link(std::string(kHeader) + glsl::p3d_point_vert, std::string(kHeader) + glsl::p3d_point_frag, "point");
   return true;
 }
 
@@ -157,21 +163,22 @@ const Program& ShaderCache::fill(const DrawCall& dc) {
   auto it = fill_.find(key);
   if (it != fill_.end()) return it->second;
   std::string vs, fs;
+  const std::string colors = std::string("#define VERTEX_COLORS ") + (dc.immediate ? "1" : "0") + "\n";
   if (!dc.lights.enabled) {
-    vs = std::string(kHeader) + glsl::p3d_unlit_vert;
+    vs = std::string(kHeader) + colors + glsl::p3d_unlit_vert;
     fs = std::string(kHeader) + glsl::p3d_color_frag;
   } else {
     const Material& m = dc.material;
     std::string shade = glsl::p3d_shade_glsl;
     const std::string marker = "//@LIGHTS@";
     shade.replace(shade.find(marker), marker.size(), lightBlocks(dc));
-    std::string lib = std::string(kHeader) + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
+    std::string lib = std::string(kHeader) + colors + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
                       (dc.allTerms ? std::string("#define SPECULAR_MODEL_UNIFORM 1\n")
                                    : "#define SPECULAR_MODEL " + std::to_string(int(m.specularModel)) + "\n") +
                       "#define FLAT_SHADING_METHOD " + (m.shadingMethod == ShadingMethod::Flat ? "1" : "0") + "\n" +
                       glsl::p3d_lighting_glsl + glsl::shading_models_glsl;
     if (m.shadingMethod == ShadingMethod::Phong) {  // light every pixel
-      vs = std::string(kHeader) + glsl::p3d_phong_vert;
+      vs = std::string(kHeader) + colors + glsl::p3d_phong_vert;
       fs = lib + shade + glsl::p3d_phong_frag;
     } else {  // light vertices (Gouraud) or polygons (flat)
       vs = lib + shade + glsl::p3d_light_vert;

@@ -21,7 +21,7 @@ struct Program {
   GLint lightPosition[kMaxLights], lightNormal[kMaxLights], lightAmbient[kMaxLights],
       lightDiffuse[kMaxLights], lightSpecular[kMaxLights], lightFalloff[kMaxLights],
       lightSpot[kMaxLights];
-  GLint displacement = -1, strokeColor = -1;
+  GLint displacement = -1, strokeColor = -1, viewport = -1, roundPoints = -1;
   void setCommon(const DrawCall& dc) const;  // transforms, material, lights
   void setLine(const DrawCall& dc) const;    // transforms, stroke colour
 };
@@ -36,10 +36,12 @@ class ShaderCache {
   bool init(std::string& error);
   const Program& fill(const DrawCall& dc);
   const Program& line() const { return line_; }
+  const Program& stroke() const { return stroke_; }  // line(), outlines: per-end colour, weight
+  const Program& point() const { return point_; }    // point()
 
  private:
   std::unordered_map<std::string, Program> fill_;
-  Program line_;
+  Program line_, stroke_, point_;
 };
 
 }  // namespace p3d

@@ -8,6 +8,10 @@
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;    // vertex normal, or the face normal (flat)
 layout(location = 2) in vec3 polygonCenter;  // flat shading: the point the polygon is lit at
+#if VERTEX_COLORS
+layout(location = 3) in vec4 vertexKd;  // beginShape(): the fill at each vertex()
+layout(location = 4) in vec3 vertexKa;  // and the ambient
+#endif
 
 uniform mat4 modelview;    // object -> eye
 uniform mat4 projection;
@@ -17,6 +21,10 @@ out vec4 vertColor;
 out vec4 backVertColor;
 
 void main() {
+#if VERTEX_COLORS
+  kd = vertexKd;
+  ka = vertexKa;
+#endif
   vec4 eyePos = modelview * vec4(position, 1.0);
   gl_Position = projection * eyePos;
 #if FLAT_SHADING_METHOD

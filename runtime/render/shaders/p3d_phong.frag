@@ -1,9 +1,17 @@
 // p3d_phong.frag - Phong shading: interpolate normals, renormalise, light every pixel.
 in vec3 ecPosition;
 in vec3 ecNormalRaw;
+#if VERTEX_COLORS
+in vec4 fragKd;  // beginShape(): the per-vertex fill and ambient, interpolated
+in vec3 fragKa;
+#endif
 out vec4 fragColor;
 
 void main() {
+#if VERTEX_COLORS
+  kd = fragKd;
+  ka = fragKa;
+#endif
   // Interpolated unit normals are shorter than 1 inside a triangle (0.43 at worst for
   // sphereDetail(3)) and vanish where the vertex normals are opposite: renormalise, and fall
   // back to the normal facing the eye when there is no direction left.

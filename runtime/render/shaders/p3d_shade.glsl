@@ -5,8 +5,15 @@
 // per pixel (Phong shading). The runtime defines SPECULAR_MODEL and replaces the LIGHTS marker
 // with one block per light that can contribute (see shader_cache.cpp).
 
+#if VERTEX_COLORS
+// beginShape() shapes carry k_d and k_a per vertex: main() sets these before calling shade().
+vec4 kd;                   // fill (diffuse) colour and alpha
+vec3 ka;                   // ambient reflectance
+uniform vec3 ks, ke;       // specular, emissive reflectance
+#else
 uniform vec4 kd;           // fill (diffuse) colour and alpha
 uniform vec3 ka, ks, ke;   // ambient, specular, emissive reflectance
+#endif
 uniform float shininess;   // exponent of Processing's, Phong's and Blinn's power terms
 uniform float roughness;   // m of the Gaussian, Trowbridge-Reitz and Beckmann distributions
 uniform vec3 iorN, iorK;   // complex refractive index n + ik per channel (k = 0: dielectric)

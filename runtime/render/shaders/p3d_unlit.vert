@@ -3,10 +3,17 @@ layout(location = 0) in vec3 position;
 uniform mat4 modelview;
 uniform mat4 projection;
 uniform vec4 kd;
+#if VERTEX_COLORS
+layout(location = 3) in vec4 vertexKd;  // beginShape(): the fill at each vertex()
+#endif
 out vec4 vertColor;
 out vec4 backVertColor;
 void main() {
   gl_Position = projection * (modelview * vec4(position, 1.0));
+#if VERTEX_COLORS
+  vertColor = vertexKd;
+#else
   vertColor = kd;
-  backVertColor = kd;
+#endif
+  backVertColor = vertColor;
 }

@@ -1,0 +1,286 @@
+// vertex_shapes.cpp - beginShape()/vertex()/normal()/endShape(), line(), point(),
+// strokeWeight(), applyMatrix(), pushStyle()/popStyle().
+//
+// P3D's rules (PGraphics / PGraphicsOpenGL):
+// - vertex() takes the fill, stroke, strokeWeight, ambient and normal current at that call;
+//   whether the shape is filled or stroked at all is decided at endShape() (tessellate()).
+// - Normals: beginShape() resets normalMode to AUTO. With no normal() inside the shape,
+//   endShape() computes each triangle's right-hand normal from its winding (calc*Normals);
+//   once normal() is called, every vertex keeps the normal current when it was added (those
+//   added before the first normal() keep the previous one: (0, 0, 1) at a frame start).
+// - Strokes and points are never lit: screen-space quads of strokeWeight pixels.
+// The geometry is made once per call (core/tessellate.cpp) and goes to the renderer in one
+// DrawCall that owns it (DrawCall::immediate).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "../core/context.h"
+#include "../core/message.h"
+#include "../core/tessellate.h"
+#include "processing.h"
+
+using p3d::ctx;
+
+namespace {
+
+constexpr float kMaxStrokeWeight = 1024;  // pixels; beyond, a line covers any window anyway
+constexpr size_t kMaxStyleStack = 64;     // PGraphics.STYLE_STACK_DEPTH
+
+std::string num(float v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", double(v));
+  return b;
+}
+
+const char* kindName(int kind) {
+  switch (kind) {
+    case POINTS: return "POINTS";
+    case LINES: return "LINES";
+    case TRIANGLES: return "TRIANGLES";
+    case TRIANGLE_STRIP: return "TRIANGLE_STRIP";
+    case TRIANGLE_FAN: return "TRIANGLE_FAN";
+    case QUADS: return "QUADS";
+    case QUAD_STRIP: return "QUAD_STRIP";
+    case POLYGON: return "POLYGON";
+    default: return "?";
+  }
+}
+
+bool finite3(float x, float y, float z) { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
+
+void pushRGBA(std::vector<float>& v, const glm::vec4& c) { v.insert(v.end(), {c.r, c.g, c.b, c.a}); }
+void pushXYZ(std::vector<float>& v, const glm::vec3& p) { v.insert(v.end(), {p.x, p.y, p.z}); }
+
+// The DrawCall for immediate geometry with the state of this moment.
+void submit(std::shared_ptr<p3d::ImmediateGeometry> g, bool filled, glm::vec4 maxFill, glm::vec3 maxAmbient) {
+  auto& c = ctx();
+  const auto& s = c.state;
+  p3d::DrawCall dc;
+  dc.modelview = s.modelview;
+  dc.normalMatrix = p3d::normalMatrix(s.modelview);
+  dc.projection = s.projection;
+  dc.material = s.material;
+  dc.material.hasFill = filled;
+  dc.material.hasStroke = g->segmentCount() > 0 || g->pointCount() > 0;
+  // The shader keeps only the light terms a material can produce (shader_cache.cpp): judge
+  // them by the largest fill and ambient among the vertices, which carry their own colours.
+  dc.material.fill = maxFill;
+  dc.material.ambient = maxAmbient;
+  dc.lights = s.lights;
+  dc.allTerms = !c.specialiseShaders;
+  dc.mesh = filled ? &g->fill : nullptr;
+  dc.immediate = std::move(g);
+  c.gfx().draw(dc);
+}
+
+}  // namespace
+
+void beginShape() { beginShape(POLYGON); }
+
+void beginShape(int kind) {
+  auto& shape = ctx().state.shape;
+  if (shape.open)
+    p3d::warnOnce("beginShape:nested", "beginShape(): called again before endShape(); the unfinished shape is dropped");
+  if (p3d::minimumVertices(kind) == 0) {
+    p3d::warnOnce("beginShape:kind", "beginShape(" + std::to_string(kind) +
+                                         "): not a shape kind (POINTS, LINES, TRIANGLES, TRIANGLE_FAN, "
+                                         "TRIANGLE_STRIP, QUADS, QUAD_STRIP, POLYGON); using POLYGON");
+    kind = POLYGON;
+  }
+  shape = p3d::State::Shape{};
+  shape.open = true;
+  shape.kind = kind;
+}
+
+void vertex(float x, float y) { vertex(x, y, 0); }
+
+void vertex(float x, float y, float z) {
+  auto& s = ctx().state;
+  if (!s.shape.open) {
+    p3d::warnOnce("vertex:outside", "vertex(): called outside beginShape() and endShape(); ignored");
+    return;
+  }
+  if (!finite3(x, y, z)) {
+    p3d::warnOnce("vertex:nan", "vertex(" + num(x) + ", " + num(y) + ", " + num(z) +
+                                    "): the coordinates must be finite numbers; this vertex is left out");
+    return;
+  }
+  const auto& m = s.material;
+  s.shape.vertices.push_back({{x, y, z}, s.normal, m.fill, m.stroke, m.ambient, s.strokeWeight});
+}
+
+void normal(float nx, float ny, float nz) {
+  auto& s = ctx().state;
+  float len = std::sqrt(nx * nx + ny * ny + nz * nz);
+  if (!finite3(nx, ny, nz) || !(len > 0) || !std::isfinite(len)) {
+    p3d::warnOnce("normal:zero", "normal(" + num(nx) + ", " + num(ny) + ", " + num(nz) +
+                                     "): a normal needs a finite direction; ignored");
+    return;
+  }
+  s.normal = {nx, ny, nz};  // not normalised here: the shader does it, as in P3D
+  if (s.shape.open) s.shape.normalCalls++;
+}
+
+void endShape() { endShape(OPEN); }
+
+void endShape(int mode) {
+  auto& s = ctx().state;
+  if (!s.shape.open) {
+    p3d::warnOnce("endShape:without", "endShape(): called without beginShape(); ignored");
+    return;
+  }
+  p3d::State::Shape shape = std::move(s.shape);
+  s.shape = p3d::State::Shape{};
+  const int kind = shape.kind;
+  const auto& vs = shape.vertices;
+  const int n = int(vs.size());
+  if (n < p3d::minimumVertices(kind)) {
+    p3d::warnOnce(std::string("endShape:few:") + kindName(kind),
+                  std::string("endShape(): beginShape(") + kindName(kind) + ") needs at least " +
+                      std::to_string(p3d::minimumVertices(kind)) + " vertices, got " + std::to_string(n) +
+                      "; nothing drawn");
+    return;
+  }
+  const auto& m = s.material;
+  auto g = std::make_shared<p3d::ImmediateGeometry>();
+  std::vector<glm::vec3> pos(static_cast<size_t>(n));
+  for (int i = 0; i < n; i++) pos[size_t(i)] = vs[size_t(i)].position;
+
+  // The fill.
+  const bool fillKind = kind != POINTS && kind != LINES;
+  glm::vec4 maxFill(0);
+  glm::vec3 maxAmbient(0);
+  bool filled = false;
+  if (fillKind && m.hasFill) {
+    p3d::Mesh& mesh = g->fill;
+    mesh.triangles = p3d::shapeTriangles(kind, pos);
+    std::vector<glm::vec3> normals;
+    if (shape.normalCalls == 0) {
+      glm::vec3 fallback = p3d::newellNormal(pos);
+      fallback = glm::length(fallback) > 0 ? glm::normalize(fallback) : glm::vec3(0, 0, 1);
+      normals = p3d::autoNormals(pos, mesh.triangles, fallback);
+    }
+    for (int i = 0; i < n; i++) {
+      const auto& v = vs[size_t(i)];
+      pushXYZ(mesh.positions, v.position);
+      pushXYZ(mesh.normals, shape.normalCalls == 0 ? normals[size_t(i)] : v.normal);
+      pushRGBA(g->colors, v.fill);
+      pushXYZ(g->ambients, v.ambient);
+      maxFill = glm::max(maxFill, v.fill);
+      maxAmbient = glm::max(maxAmbient, v.ambient);
+    }
+    if (m.shadingMethod == p3d::ShadingMethod::Flat) p3d::makeFlatCopy(*g);
+    filled = !g->fill.triangles.empty();
+  }
+
+  // The outline (or the lines, or the points), in each vertex's own stroke colour and weight.
+  if (m.hasStroke) {
+    if (kind == POINTS) {
+      for (const auto& v : vs) {
+        pushXYZ(g->pointPositions, v.position);
+        pushRGBA(g->pointColors, v.stroke);
+        g->pointWeights.push_back(v.strokeWeight);
+      }
+    } else {
+      std::vector<uint32_t> edges = p3d::shapeEdges(kind, n, mode == CLOSE);
+      for (uint32_t i : edges) {
+        pushXYZ(g->linePositions, vs[i].position);
+        pushRGBA(g->lineColors, vs[i].stroke);
+        g->lineWeights.push_back(vs[i].strokeWeight);
+      }
+    }
+  }
+  if (!filled && g->segmentCount() == 0 && g->pointCount() == 0) return;
+  submit(std::move(g), filled, maxFill, maxAmbient);
+}
+
+void line(float x1, float y1, float x2, float y2) { line(x1, y1, 0, x2, y2, 0); }
+
+void line(float x1, float y1, float z1, float x2, float y2, float z2) {
+  const auto& s = ctx().state;
+  if (!finite3(x1, y1, z1) || !finite3(x2, y2, z2)) {
+    p3d::warnOnce("line:nan", "line(" + num(x1) + ", " + num(y1) + ", " + num(z1) + ", " + num(x2) + ", " + num(y2) +
+                                  ", " + num(z2) + "): the coordinates must be finite numbers; not drawn");
+    return;
+  }
+  if (!s.material.hasStroke) return;  // a line is all stroke
+  auto g = std::make_shared<p3d::ImmediateGeometry>();
+  g->linePositions = {x1, y1, z1, x2, y2, z2};
+  pushRGBA(g->lineColors, s.material.stroke);
+  pushRGBA(g->lineColors, s.material.stroke);
+  g->lineWeights = {s.strokeWeight, s.strokeWeight};
+  submit(std::move(g), false, glm::vec4(0), glm::vec3(0));
+}
+
+void point(float x, float y) { point(x, y, 0); }
+
+void point(float x, float y, float z) {
+  const auto& s = ctx().state;
+  if (!finite3(x, y, z)) {
+    p3d::warnOnce("point:nan", "point(" + num(x) + ", " + num(y) + ", " + num(z) +
+                                   "): the coordinates must be finite numbers; not drawn");
+    return;
+  }
+  if (!s.material.hasStroke) return;  // points take the stroke colour
+  auto g = std::make_shared<p3d::ImmediateGeometry>();
+  g->pointPositions = {x, y, z};
+  pushRGBA(g->pointColors, s.material.stroke);
+  g->pointWeights = {s.strokeWeight};
+  submit(std::move(g), false, glm::vec4(0), glm::vec3(0));
+}
+
+void strokeWeight(float weight) {
+  auto& s = ctx().state;
+  if (!(weight > 0)) {  // also NaN
+    p3d::warnOnce("strokeWeight:bad", "strokeWeight(" + num(weight) + "): the weight must be a positive number; " +
+                                          "ignored (it stays " + num(s.strokeWeight) + ")");
+    return;
+  }
+  if (weight > kMaxStrokeWeight) {
+    p3d::warnOnce("strokeWeight:huge", "strokeWeight(" + num(weight) + "): more than " + num(kMaxStrokeWeight) +
+                                           " pixels; using " + num(kMaxStrokeWeight));
+    weight = kMaxStrokeWeight;
+  }
+  s.strokeWeight = weight;
+}
+
+void applyMatrix(float n00, float n01, float n02, float n03, float n10, float n11, float n12, float n13,
+                 float n20, float n21, float n22, float n23, float n30, float n31, float n32, float n33) {
+  const float n[16] = {n00, n01, n02, n03, n10, n11, n12, n13, n20, n21, n22, n23, n30, n31, n32, n33};
+  for (float v : n) {
+    if (!std::isfinite(v)) {
+      p3d::warnOnce("applyMatrix:nan", "applyMatrix(): every entry must be a finite number; ignored");
+      return;
+    }
+  }
+  // Processing gives the matrix row by row; glm stores it column by column (m[col][row]).
+  glm::mat4 m;
+  for (int r = 0; r < 4; r++)
+    for (int c = 0; c < 4; c++) m[c][r] = n[4 * r + c];
+  auto& mv = ctx().state.modelview;
+  mv = mv * m;  // PMatrix3D.apply: the new matrix acts first on the shape's coordinates
+}
+
+void pushStyle() {
+  auto& s = ctx().state;
+  if (s.styleStack.size() >= kMaxStyleStack) {
+    p3d::warnOnce("pushStyle:overflow", "pushStyle(): too many calls (more than 64 without popStyle()); ignored");
+    return;
+  }
+  s.styleStack.push_back({s.material, s.strokeWeight});
+}
+
+void popStyle() {
+  auto& s = ctx().state;
+  if (s.styleStack.empty()) {
+    p3d::warnOnce("popStyle:underflow", "popStyle(): missing a pushStyle() to go with it; ignored");
+    return;
+  }
+  bool setAmbient = s.material.setAmbient;  // PGraphicsOpenGL.popStyle keeps the flag as it is
+  s.material = s.styleStack.back().material;
+  s.material.setAmbient = setAmbient;
+  s.strokeWeight = s.styleStack.back().strokeWeight;
+  s.styleStack.pop_back();
+}

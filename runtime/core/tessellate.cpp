@@ -1,0 +1,243 @@
+// tessellate.cpp - endShape()'s triangles, edges and automatic normals (see tessellate.h).
+#include "tessellate.h"
+
+#include <cmath>
+
+#include "processing.h"
+
+namespace p3d {
+
+int minimumVertices(int kind) {
+  switch (kind) {
+    case POINTS: return 1;
+    case LINES: return 2;
+    case POLYGON: case TRIANGLES: case TRIANGLE_FAN: case TRIANGLE_STRIP: return 3;
+    case QUADS: case QUAD_STRIP: return 4;
+    default: return 0;
+  }
+}
+
+std::vector<uint32_t> shapeTriangles(int kind, const std::vector<glm::vec3>& pos) {
+  const uint32_t n = uint32_t(pos.size());
+  std::vector<uint32_t> t;
+  auto tri = [&t](uint32_t a, uint32_t b, uint32_t c) { t.insert(t.end(), {a, b, c}); };
+  switch (kind) {
+    case TRIANGLES:
+      for (uint32_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
+      break;
+    case TRIANGLE_FAN:
+      for (uint32_t i = 1; i + 1 < n; i++) tri(0, i, i + 1);
+      break;
+    case TRIANGLE_STRIP:  // Tessellator.tessellateTriangleStrip: every triangle wound alike
+      for (uint32_t i = 1; i + 1 < n; i++) {
+        if (i % 2 == 1) tri(i - 1, i, i + 1);
+        else tri(i, i - 1, i + 1);
+      }
+      break;
+    case QUADS:
+      for (uint32_t q = 0; q + 3 < n; q += 4) tri(q, q + 1, q + 2), tri(q + 2, q + 3, q);
+      break;
+    case QUAD_STRIP:
+      for (uint32_t i = 1; 2 * i + 1 < n; i++) tri(2 * i - 2, 2 * i - 1, 2 * i), tri(2 * i, 2 * i - 1, 2 * i + 1);
+      break;
+    case POLYGON:
+      t = triangulatePolygon(pos);
+      break;
+    default:
+      break;
+  }
+  return t;
+}
+
+std::vector<uint32_t> shapeEdges(int kind, int count, bool close) {
+  const uint32_t n = count > 0 ? uint32_t(count) : 0;
+  std::vector<uint32_t> e;
+  auto edge = [&e](uint32_t a, uint32_t b) { e.insert(e.end(), {a, b}); };
+  switch (kind) {
+    case POLYGON:
+      for (uint32_t i = 0; i + 1 < n; i++) edge(i, i + 1);
+      if (close && n > 2) edge(n - 1, 0);
+      break;
+    case LINES:
+      for (uint32_t i = 0; i + 1 < n; i += 2) edge(i, i + 1);
+      break;
+    case TRIANGLES: case TRIANGLE_FAN: case TRIANGLE_STRIP: {
+      std::vector<glm::vec3> dummy(n);  // the index pattern does not depend on positions
+      std::vector<uint32_t> t = shapeTriangles(kind, dummy);
+      for (size_t i = 0; i + 2 < t.size(); i += 3) edge(t[i], t[i + 1]), edge(t[i + 1], t[i + 2]), edge(t[i + 2], t[i]);
+      break;
+    }
+    case QUADS:
+      for (uint32_t q = 0; q + 3 < n; q += 4) edge(q, q + 1), edge(q + 1, q + 2), edge(q + 2, q + 3), edge(q + 3, q);
+      break;
+    case QUAD_STRIP:  // the outline of each quad (2i-2, 2i-1, 2i+1, 2i)
+      for (uint32_t i = 1; 2 * i + 1 < n; i++) {
+        uint32_t a = 2 * i - 2, b = 2 * i - 1, c = 2 * i + 1, d = 2 * i;
+        edge(a, b), edge(b, c), edge(c, d), edge(d, a);
+      }
+      break;
+    default:
+      break;
+  }
+  return e;
+}
+
+glm::vec3 newellNormal(const std::vector<glm::vec3>& pos) {
+  // Sum of the cross products of consecutive vertices (taken relative to the first one, which
+  // keeps the sum accurate far from the origin): twice the vector area.
+  glm::dvec3 s(0);
+  if (pos.size() < 3) return glm::vec3(0);
+  glm::dvec3 o(pos[0]);
+  for (size_t i = 1; i + 1 < pos.size(); i++) s += glm::cross(glm::dvec3(pos[i]) - o, glm::dvec3(pos[i + 1]) - o);
+  return glm::vec3(s);
+}
+
+namespace {
+
+// Twice the signed area of the 2D triangle (a, b, c): > 0 when counter-clockwise.
+double cross2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// p inside or on the triangle (a, b, c), which is counter-clockwise.
+bool inTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  return cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0;
+}
+
+}  // namespace
+
+std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& pos) {
+  std::vector<uint32_t> out;
+  const size_t n = pos.size();
+  if (n < 3) return out;
+  glm::dvec3 nrm(newellNormal(pos));
+  double len = glm::length(nrm);
+  if (!(len > 0) || !std::isfinite(len)) return out;  // no area (collinear, repeated) or NaN
+  nrm /= len;
+  // An orthonormal basis (u, v) of the plane with u x v = the normal: the polygon is then
+  // counter-clockwise in (u, v), whatever its winding in space.
+  glm::dvec3 ref = std::fabs(nrm.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  glm::dvec3 u = glm::normalize(glm::cross(ref, nrm));
+  glm::dvec3 v = glm::cross(nrm, u);
+  std::vector<glm::dvec2> p(n);
+  for (size_t i = 0; i < n; i++) p[i] = {glm::dot(glm::dvec3(pos[i]), u), glm::dot(glm::dvec3(pos[i]), v)};
+  // Tolerance for "collinear": relative to the polygon's size.
+  double extent = 0;
+  for (size_t i = 1; i < n; i++) extent = std::fmax(extent, glm::length(p[i] - p[0]));
+  const double eps = 1e-12 * extent * extent;
+
+  std::vector<uint32_t> ring(n);
+  for (size_t i = 0; i < n; i++) ring[i] = uint32_t(i);
+
+  bool convex = true;
+  for (size_t i = 0; i < n && convex; i++)
+    convex = cross2(p[ring[(i + n - 1) % n]], p[ring[i]], p[ring[(i + 1) % n]]) >= -eps;
+  if (convex || n > size_t(kMaxEarClipVertices)) {
+    for (uint32_t i = 1; i + 1 < n; i++)
+      if (std::fabs(cross2(p[0], p[i], p[i + 1])) > eps) out.insert(out.end(), {0, i, i + 1});
+    return out;
+  }
+
+  // Ear clipping: cut a convex corner whose triangle holds no other remaining vertex, until
+  // three are left. A corner with no area (collinear or repeated vertex) is cut without a
+  // triangle. When no ear is found (self-intersecting input) the most convex corner is cut, so
+  // the loop always ends after n - 2 cuts.
+  size_t guard = 0;
+  size_t i = 0;
+  while (ring.size() > 3) {
+    const size_t m = ring.size();
+    size_t a = (i + m - 1) % m, c = (i + 1) % m;
+    double area = cross2(p[ring[a]], p[ring[i]], p[ring[c]]);
+    bool ear = false;
+    if (std::fabs(area) <= eps) {
+      ring.erase(ring.begin() + long(i));
+      guard = 0;
+      if (i >= ring.size()) i = 0;
+      continue;
+    }
+    if (area > 0) {
+      ear = true;
+      for (size_t k = 0; k < m && ear; k++) {
+        if (k == a || k == i || k == c) continue;
+        const glm::dvec2& q = p[ring[k]];
+        if (q == p[ring[a]] || q == p[ring[i]] || q == p[ring[c]]) continue;  // a touching vertex
+        if (inTriangle(q, p[ring[a]], p[ring[i]], p[ring[c]])) ear = false;
+      }
+    }
+    if (!ear && ++guard > m) {
+      // No ear in a whole turn: take the corner with the largest positive area.
+      size_t best = i;
+      double bestArea = -1;
+      for (size_t k = 0; k < m; k++) {
+        double ar = cross2(p[ring[(k + m - 1) % m]], p[ring[k]], p[ring[(k + 1) % m]]);
+        if (ar > bestArea) bestArea = ar, best = k;
+      }
+      i = best, a = (i + m - 1) % m, c = (i + 1) % m;
+      ear = bestArea > eps;
+      if (!ear) {  // nothing convex is left: drop the corner
+        ring.erase(ring.begin() + long(i));
+        guard = 0;
+        if (i >= ring.size()) i = 0;
+        continue;
+      }
+    }
+    if (ear) {
+      out.insert(out.end(), {ring[a], ring[i], ring[c]});
+      ring.erase(ring.begin() + long(i));
+      guard = 0;
+      if (i >= ring.size()) i = 0;
+    } else {
+      i = (i + 1) % m;
+    }
+  }
+  if (cross2(p[ring[0]], p[ring[1]], p[ring[2]]) > eps) out.insert(out.end(), {ring[0], ring[1], ring[2]});
+  return out;
+}
+
+std::vector<glm::vec3> autoNormals(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& triangles,
+                                   glm::vec3 fallback) {
+  std::vector<glm::vec3> nrm(pos.size(), fallback);
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const glm::vec3 &p0 = pos[triangles[t]], &p1 = pos[triangles[t + 1]], &p2 = pos[triangles[t + 2]];
+    glm::vec3 c = glm::cross(p1 - p0, p2 - p0);
+    float len = glm::length(c);
+    if (!(len > 0) || !std::isfinite(len)) continue;  // degenerate: Processing would write NaN
+    for (int k = 0; k < 3; k++) nrm[triangles[t + size_t(k)]] = c / len;
+  }
+  return nrm;
+}
+
+void makeFlatCopy(ImmediateGeometry& g) {
+  const Mesh& s = g.fill;
+  Mesh m;
+  std::vector<float> colors, ambients;
+  auto p = [&](uint32_t i) { return glm::vec3(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2]); };
+  for (size_t t = 0; t + 2 < s.triangles.size(); t += 3) {
+    uint32_t id[3] = {s.triangles[t], s.triangles[t + 1], s.triangles[t + 2]};
+    glm::vec3 a = p(id[0]), b = p(id[1]), c = p(id[2]);
+    glm::vec3 n = glm::cross(b - a, c - a);
+    float len = glm::length(n);
+    if (!(len > 0) || !std::isfinite(len)) continue;  // no area: nothing to see, no normal
+    n /= len;
+    glm::vec3 centre = (a + b + c) / 3.0f;
+    glm::vec4 col(0);
+    glm::vec3 amb(0);
+    for (uint32_t k : id) {
+      col += glm::vec4(g.colors[4 * k], g.colors[4 * k + 1], g.colors[4 * k + 2], g.colors[4 * k + 3]) / 3.0f;
+      amb += glm::vec3(g.ambients[3 * k], g.ambients[3 * k + 1], g.ambients[3 * k + 2]) / 3.0f;
+    }
+    for (const glm::vec3& q : {a, b, c}) {
+      m.triangles.push_back(uint32_t(m.positions.size() / 3));
+      m.positions.insert(m.positions.end(), {q.x, q.y, q.z});
+      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+      m.centroids.insert(m.centroids.end(), {centre.x, centre.y, centre.z});
+      colors.insert(colors.end(), {col.r, col.g, col.b, col.a});
+      ambients.insert(ambients.end(), {amb.r, amb.g, amb.b});
+    }
+  }
+  g.fill = std::move(m);
+  g.colors = std::move(colors);
+  g.ambients = std::move(ambients);
+}
+
+}  // namespace p3d
