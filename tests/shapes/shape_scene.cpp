@@ -178,6 +178,19 @@ void draw() {
     normal(0, 0, 1);
     vertex(40, 145);
     endShape();
+  } else if (starts("flatnormal")) {  // flatnormal_<method>_0: every normal flattened to zero
+    methodFromName();
+    fill(200);
+    ambientLight(50, 50, 50);
+    directionalLight(255, 255, 255, 0, 0, -1);
+    scale(1, 1, 0);     // the normal matrix is diag(0, 0, 1): (1, 0, 0) becomes (0, 0, 0)
+    beginShape(QUADS);  // (a normal() before beginShape() would leave auto normals on)
+    normal(1, 0, 0);    // a valid normal() call
+    vertex(40, 30);
+    vertex(160, 30);
+    vertex(160, 120);
+    vertex(40, 120);
+    endShape();
   } else if (starts("degenerate")) {  // degenerate_<method>_0: nothing may be drawn
     methodFromName();
     lights();

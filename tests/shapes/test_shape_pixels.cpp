@@ -221,9 +221,11 @@ TEST(ShapePixels, ApplyMatrixEqualsTranslateAndRotate) {
   EXPECT_GT(turned, 1000);  // the rotation shows (so the comparison can fail)
 }
 
-// Issue 5: normal() n at one vertex and -n at another, so the interpolated normal shrinks to
-// zero inside. Every pixel must be a defined colour: a NaN fragment colour would be stored as 0
-// (float -> unorm8 conversion), below the ambient floor 39 that every pixel here has.
+// Issue 5: normal() n at one vertex and -n at another, so the interpolated normal shrinks
+// through zero inside. Phong shading must renormalise it (each half exactly lit or dark, not a
+// blend), Gouraud must blend the vertex colours, and no pixel may fall below the ambient floor.
+// (The pixel centres of column 100 sit at the crossing, but float interpolation leaves a tiny
+// non-zero normal there: the zero-length fallback itself is pinned by the next test.)
 // Colours: left vertices N = +z: 200 (50/255 + 1) = 239.2; right vertices N = -z on a front
 // face: only ambient, 200 * 50/255 = 39.2.
 class VanishingNormals : public ::testing::TestWithParam<std::tuple<int, bool>> {};
@@ -264,6 +266,35 @@ TEST_P(VanishingNormals, StayFiniteAndFollowTheDocumentedFallback) {
 }
 INSTANTIATE_TEST_SUITE_P(Methods, VanishingNormals,
                          ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(false, true)));
+
+// Issue 5: a normal the modelview flattens to zero (normal(1, 0, 0) under scale(1, 1, 0)).
+// Documented fallback (p3d_light.vert, p3d_phong.frag): the normal toward the eye, N = -P/|P|,
+// so with L = +z the diffuse factor is -P.z / |P|. The default camera puts world (x, y, 0) at
+// eye P = (x - 100, y - 75, -eyeZ), eyeZ = (150 / 2) / tan(30 deg). Without the fallback
+// normalize(0) is NaN; llvmpipe's max(0, NaN) = 0 then silently drops the diffuse term
+// (measured: every pixel 39, ambient only), which this test fails on.
+TEST(ShapePixels, FlattenedNormalsFallBackToTheEye) {
+  const double eyeZ = 75 / std::tan(M_PI / 6), dark = 200 * 50.0 / 255;
+  auto lit = [&](double x, double y) {
+    double px = x - 100, py = y - 75;
+    return 200 * (50.0 / 255 + eyeZ / std::sqrt(px * px + py * py + eyeZ * eyeZ));
+  };
+  for (int method : {0, 1, 2}) {
+    SceneRun r = run("flatnormal_" + std::to_string(method) + "_0");
+    ASSERT_RAN(r);
+    double lo = lit(40, 30), hi = lit(100, 75);  // the corners are the least lit
+    int bad = 0;
+    for (int y = 31; y < 119; y++)
+      for (int x = 41; x < 159; x++) {
+        double v = r.at(x, y)[0];
+        if (method == 0) bad += std::fabs(v - 200 * (50.0 / 255 + 1)) > 1;  // the face normal: +z
+        else if (method == 1) bad += !(v >= lo - 1 && v <= hi + 1 && v >= dark);  // vertex colours blended
+        else bad += std::fabs(v - lit(x + 0.5, y + 0.5)) > 1;  // per pixel: exact
+      }
+    EXPECT_EQ(bad, 0) << "method " << method << ": (41,31) " << int(r.at(41, 31)[0]) << " (100,75) "
+                      << int(r.at(100, 75)[0]);
+  }
+}
 
 // Issue 5: three collinear or equal vertices draw nothing, under every shading method.
 TEST(ShapePixels, DegenerateTrianglesDrawNothing) {

@@ -32,7 +32,13 @@ void main() {
 #else
   vec3 ecVertex = eyePos.xyz;
 #endif
-  vec3 ecNormal = normalize(normalMatrix * normal);
+  // A normal the modelview flattens to nothing (normal(1, 0, 0) under scale(1, 1, 0)) has no
+  // direction: normalize() would give NaN, so fall back to the normal facing the eye, as
+  // p3d_phong.frag does for an interpolated normal that vanishes.
+  vec3 n = normalMatrix * normal;
+  float len = length(n);
+  vec3 toEye = length(ecVertex) > 0.0 ? -normalize(ecVertex) : vec3(0.0, 0.0, 1.0);
+  vec3 ecNormal = len > 0.0 ? n / len : toEye;
   vertColor = vec4(shade(ecVertex, ecNormal), kd.a);
 #if TWO_SIDED
   backVertColor = vec4(shade(ecVertex, -ecNormal), kd.a);  // back faces are lit with -N
