@@ -67,6 +67,32 @@ void draw() {
   box(30);
   fill(255);
   box(10, 20, 30);
+  // --- vertex shapes, lines, points (runtime/api/vertex_shapes.cpp) ---
+  pushStyle();
+  strokeWeight(2);
+  for (int kind : {POINTS, LINES, TRIANGLES, TRIANGLE_FAN, TRIANGLE_STRIP, QUADS, QUAD_STRIP}) {
+    beginShape(kind);
+    for (int i = 0; i < 8; i++) {
+      fill(30 * i, 100, 200);
+      stroke(0, 30 * i, 0);
+      normal(0, 0, 1);
+      if (i % 2) vertex(i * 4.0f, (i % 3) * 5.0f);
+      else vertex(i * 4.0f, (i % 3) * 5.0f, 2);
+    }
+    endShape();
+  }
+  beginShape();
+  vertex(0, 0);
+  vertex(20, 0);
+  vertex(10, 5);
+  vertex(10, 20);
+  endShape(CLOSE);
+  line(0, 0, 20, 20);
+  line(0, 0, 0, 20, 20, 20);
+  point(5, 5);
+  point(5, 5, 5);
+  applyMatrix(1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1);
+  popStyle();
   popMatrix();
   resetMatrix();
   float v = map(mouseX, 0, width, 0, 1) + constrain(5, 0, 3) + sq(2) + lerp(0, 1, 0.5f) + dist(0, 0, 3, 4) +
