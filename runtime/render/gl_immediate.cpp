@@ -2,6 +2,7 @@
 #include "gl_immediate.h"
 
 #include <cstdint>
+#include <string>
 
 namespace p3d {
 
@@ -46,36 +47,156 @@ ImmediateDrawer::Slot& ImmediateDrawer::take() {
   return s;
 }
 
-void ImmediateDrawer::draw(const DrawCall& dc, ShaderCache& shaders, FrameCounters& counters, int width,
-                           int height) {
-  counters.drawCalls++;
+void ImmediateDrawer::init(ShaderCache& shaders, FrameCounters& counters, int width, int height) {
+  shaders_ = &shaders;
+  counters_ = &counters;
+  width_ = width;
+  height_ = height;
+}
+
+namespace {
+
+bool sameLight(const Light& a, const Light& b) {
+  return a.kind == b.kind && a.position == b.position && a.normal == b.normal && a.ambient == b.ambient &&
+         a.diffuse == b.diffuse && a.specular == b.specular && a.falloff == b.falloff && a.spotCos == b.spotCos &&
+         a.spotExp == b.spotExp;
+}
+
+// The uniforms a batch shares: everything but the per-vertex fill and ambient.
+bool sameUniforms(const DrawCall& a, const DrawCall& b) {
+  const Material &m = a.material, &n = b.material;
+  if (m.specular != n.specular || m.emissive != n.emissive || m.shininess != n.shininess ||
+      m.roughness != n.roughness || m.iorN != n.iorN || m.iorK != n.iorK || m.specularModel != n.specularModel ||
+      m.shadingMethod != n.shadingMethod)
+    return false;
+  if (a.projection != b.projection || a.allTerms != b.allTerms || a.lights.enabled != b.lights.enabled ||
+      a.lights.count != b.lights.count)
+    return false;
+  for (int i = 0; i < a.lights.count; i++)
+    if (!sameLight(a.lights.light[size_t(i)], b.lights.light[size_t(i)])) return false;
+  return a.immediate->roundPoints == b.immediate->roundPoints;
+}
+
+bool affine(const glm::mat4& m) { return m[0][3] == 0 && m[1][3] == 0 && m[2][3] == 0 && m[3][3] == 1; }
+
+// Appends g moved to eye space by (mv, nm) to the batch b.
+void appendEyeSpace(ImmediateGeometry& b, const ImmediateGeometry& g, bool withFill, const glm::mat4& mv,
+                    const glm::mat3& nm) {
+  auto point = [&](std::vector<float>& out, const std::vector<float>& in) {
+    for (size_t i = 0; i + 2 < in.size(); i += 3) {
+      glm::vec3 p(mv * glm::vec4(in[i], in[i + 1], in[i + 2], 1.0f));
+      out.insert(out.end(), {p.x, p.y, p.z});
+    }
+  };
+  if (withFill) {
+    const Mesh& f = g.fill;
+    const uint32_t base = uint32_t(b.fill.positions.size() / 3);
+    point(b.fill.positions, f.positions);
+    for (size_t i = 0; i + 2 < f.normals.size(); i += 3) {
+      glm::vec3 n = nm * glm::vec3(f.normals[i], f.normals[i + 1], f.normals[i + 2]);
+      b.fill.normals.insert(b.fill.normals.end(), {n.x, n.y, n.z});
+    }
+    point(b.fill.centroids, f.centroids);
+    for (uint32_t t : f.triangles) b.fill.triangles.push_back(base + t);
+    b.colors.insert(b.colors.end(), g.colors.begin(), g.colors.end());
+    b.ambients.insert(b.ambients.end(), g.ambients.begin(), g.ambients.end());
+  }
+  point(b.linePositions, g.linePositions);
+  b.lineColors.insert(b.lineColors.end(), g.lineColors.begin(), g.lineColors.end());
+  b.lineWeights.insert(b.lineWeights.end(), g.lineWeights.begin(), g.lineWeights.end());
+  point(b.pointPositions, g.pointPositions);
+  b.pointColors.insert(b.pointColors.end(), g.pointColors.begin(), g.pointColors.end());
+  b.pointWeights.insert(b.pointWeights.end(), g.pointWeights.begin(), g.pointWeights.end());
+  b.roundPoints = g.roundPoints;
+}
+
+constexpr size_t kMaxBatchVertices = 1 << 18;  // beyond, draw and start again
+
+}  // namespace
+
+bool ImmediateDrawer::joins(const DrawCall& dc, const std::string& key) const {
+  if (!batch_) return false;
+  const bool fills = dc.material.hasFill && dc.mesh;
+  const bool batchFills = batchCall_.material.hasFill && batchCall_.mesh;
+  if (fills && batchFills && key != batchKey_) return false;  // another shader
+  if (batch_->fill.positions.size() / 3 + batch_->linePositions.size() / 3 + batch_->pointPositions.size() / 3 >
+      kMaxBatchVertices)
+    return false;
+  return sameUniforms(dc, batchCall_);
+}
+
+void ImmediateDrawer::add(const DrawCall& dc) {
+  // Counted now, not at the flush, so a frame's counters are complete when draw() returns.
   const ImmediateGeometry& g = *dc.immediate;
-  if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) drawFill(dc, shaders, counters);
+  const bool fills = dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty();
+  counters_->triangles += long(fills ? dc.mesh->triangles.size() / 3 : 0) + 2L * g.segmentCount() + 2L * g.pointCount();
+  if (!affine(dc.modelview)) {  // a projective applyMatrix(): keep the GPU's exact transform
+    flush();
+    counters_->drawCalls++;
+    drawNow(dc);
+    return;
+  }
+  const std::string key = fills ? variantKey(dc) : "";
+  if (!joins(dc, key)) {
+    flush();
+    counters_->drawCalls++;  // one per batch
+    batch_ = std::make_shared<ImmediateGeometry>();
+    batchCall_ = dc;
+    batchCall_.modelview = glm::mat4(1);
+    batchCall_.normalMatrix = glm::mat3(1);
+    batchCall_.material.hasFill = false;
+    batchKey_.clear();
+  }
+  if (fills) {
+    if (!batchCall_.material.hasFill) {  // the first filled shape decides the fill shader
+      batchCall_.material.hasFill = true;
+      batchCall_.material.fill = dc.material.fill;
+      batchCall_.material.ambient = dc.material.ambient;
+      batchKey_ = key;
+    }
+    batchCall_.mesh = &batch_->fill;
+  }
+  appendEyeSpace(*batch_, *dc.immediate, fills, dc.modelview, dc.normalMatrix);
+}
+
+void ImmediateDrawer::flush() {
+  if (!batch_) return;
+  batchCall_.immediate = std::move(batch_);
+  batchCall_.mesh = batchCall_.material.hasFill ? &batchCall_.immediate->fill : nullptr;
+  drawNow(batchCall_);
+  batchCall_ = DrawCall{};
+  batch_.reset();
+}
+
+void ImmediateDrawer::drawNow(const DrawCall& dc) {
+  const ImmediateGeometry& g = *dc.immediate;
+  if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) drawFill(dc);
   if (g.segmentCount() > 0 || g.pointCount() > 0) {
-    const Program& lp = shaders.stroke();
-    const Program& pp = shaders.point();
+    const Program& lp = shaders_->stroke();
+    const Program& pp = shaders_->point();
     for (const Program* p : {&lp, &pp}) {
       glUseProgram(p->id);
       p->setLine(dc);  // modelview, projection, the displacement toward the eye
-      glUniform2f(p->viewport, float(width), float(height));
+      glUniform2f(p->viewport, float(width_), float(height_));
     }
-    if (g.segmentCount() > 0) {
-      glUseProgram(lp.id);
-      drawLines(dc, lp, counters);
-    }
+    // PGraphicsOpenGL.flush's order: fills, points, lines.
     if (g.pointCount() > 0) {
       glUseProgram(pp.id);
       glUniform1i(pp.roundPoints, g.roundPoints ? 1 : 0);
-      drawPoints(dc, pp, counters);
+      drawPoints(dc);
+    }
+    if (g.segmentCount() > 0) {
+      glUseProgram(lp.id);
+      drawLines(dc);
     }
   }
   glBindVertexArray(0);
 }
 
-void ImmediateDrawer::drawFill(const DrawCall& dc, ShaderCache& shaders, FrameCounters& counters) {
+void ImmediateDrawer::drawFill(const DrawCall& dc) {
   const ImmediateGeometry& g = *dc.immediate;
   const Mesh& m = *dc.mesh;
-  const Program& prog = shaders.fill(dc);
+  const Program& prog = shaders_->fill(dc);
   glUseProgram(prog.id);
   prog.setCommon(dc);
   take();
@@ -94,10 +215,9 @@ void ImmediateDrawer::drawFill(const DrawCall& dc, ShaderCache& shaders, FrameCo
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(uint32_t)), m.triangles.data(),
                GL_STREAM_DRAW);
   glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size()), GL_UNSIGNED_INT, nullptr);
-  counters.triangles += long(m.triangles.size() / 3);
 }
 
-void ImmediateDrawer::drawLines(const DrawCall& dc, const Program&, FrameCounters& counters) {
+void ImmediateDrawer::drawLines(const DrawCall& dc) {
   const ImmediateGeometry& g = *dc.immediate;
   const int segs = g.segmentCount();
   // Four vertices per segment: both ends twice, one per long side. At end B the screen
@@ -134,10 +254,9 @@ void ImmediateDrawer::drawLines(const DrawCall& dc, const Program&, FrameCounter
   attrib(3, 2, s0);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(), GL_STREAM_DRAW);
   glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
-  counters.triangles += 2L * segs;
 }
 
-void ImmediateDrawer::drawPoints(const DrawCall& dc, const Program&, FrameCounters& counters) {
+void ImmediateDrawer::drawPoints(const DrawCall& dc) {
   const ImmediateGeometry& g = *dc.immediate;
   const int n = g.pointCount();
   std::vector<float> pos, color, corner;
@@ -161,7 +280,6 @@ void ImmediateDrawer::drawPoints(const DrawCall& dc, const Program&, FrameCounte
   attrib(2, 3, k0);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(), GL_STREAM_DRAW);
   glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
-  counters.triangles += 2L * n;
 }
 
 }  // namespace p3d

@@ -1,12 +1,19 @@
 // gl_immediate.h - draws the DrawCalls of beginShape()/endShape(), line() and point().
 //
-// Their geometry exists for one draw only, so it is not cached by key like sphere() meshes:
-// each draw of a frame gets buffers of its own from a pool (llvmpipe runs fragment work late,
-// at flush, so a buffer rewritten between two draws of one frame would feed both draws its last
-// contents). The pool is reused from the next frame on, after the previous one has finished.
+// Their geometry exists for one draw only, so it is not cached by key like sphere() meshes.
+// As P3D does (its FLUSH_WHEN_FULL mode), consecutive shapes are batched: their vertices are
+// moved to eye space on the CPU and collected while the shader and its uniforms (material,
+// lights, projection) stay the same, then drawn in one go (fills, then lines, then points, as
+// PGraphicsOpenGL.flush) when something else needs the framebuffer. One draw call per shape
+// costs llvmpipe ~40 us of setup, which 1,000 quads a frame would spend 20 times over.
+// Each flush gets buffers of its own from a pool (llvmpipe runs fragment work late, at flush,
+// so a buffer rewritten between two draws of one frame would feed both its last contents);
+// the pool is reused from the next frame on.
 #pragma once
 #include <glad/gl.h>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "../core/renderer.h"
@@ -17,20 +24,37 @@ namespace p3d {
 class ImmediateDrawer {
  public:
   ~ImmediateDrawer();
-  void beginFrame() { next_ = 0; }
-  // Fill (lit or not, with per-vertex colours), then outlines and lines, then points.
-  void draw(const DrawCall& dc, ShaderCache& shaders, FrameCounters& counters, int width, int height);
+  void init(ShaderCache& shaders, FrameCounters& counters, int width, int height);
+  // Adds a shape to the batch (drawing the batch first if the shape cannot join it).
+  void add(const DrawCall& dc);
+  // Draws what is batched. Called before anything else touches the framebuffer.
+  void flush();
+  // Start of a frame: the pool's buffers are free again.
+  void beginFrame() {
+    flush();
+    next_ = 0;
+  }
 
  private:
   struct Slot {
     GLuint vao = 0, vbo = 0, ibo = 0;
   };
   Slot& take();
-  void drawFill(const DrawCall& dc, ShaderCache& shaders, FrameCounters& counters);
-  void drawLines(const DrawCall& dc, const Program& prog, FrameCounters& counters);
-  void drawPoints(const DrawCall& dc, const Program& prog, FrameCounters& counters);
+  bool joins(const DrawCall& dc, const std::string& key) const;
+  void drawNow(const DrawCall& dc);  // with dc's own modelview and geometry
+  void drawFill(const DrawCall& dc);
+  void drawLines(const DrawCall& dc);
+  void drawPoints(const DrawCall& dc);
+
+  ShaderCache* shaders_ = nullptr;
+  FrameCounters* counters_ = nullptr;
+  int width_ = 0, height_ = 0;
   std::vector<Slot> pool_;
   size_t next_ = 0;
+  // The batch: geometry in eye space, drawn with the first shape's state and identity matrices.
+  std::shared_ptr<ImmediateGeometry> batch_;
+  DrawCall batchCall_;
+  std::string batchKey_;
 };
 
 }  // namespace p3d

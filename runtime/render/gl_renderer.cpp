@@ -82,6 +82,7 @@ class GLRenderer final : public Renderer {
       return false;
     }
     if (!shaders_.init(error)) return false;
+    immediate_.init(shaders_, counters, w, h);
     return true;
   }
 
@@ -107,15 +108,17 @@ class GLRenderer final : public Renderer {
   }
 
   void clear(glm::vec4 c) override {
+    immediate_.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void draw(const DrawCall& dc) override {
-    if (dc.immediate) {  // beginShape(), line(), point(): buffers of its own (gl_immediate.cpp)
-      immediate_.draw(dc, shaders_, counters, w_, h_);
+    if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
+      immediate_.add(dc);
       return;
     }
+    immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
     const GpuMesh& gm = upload(*dc.mesh);
@@ -142,6 +145,7 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixels(Image& out) override {
+    immediate_.flush();
     resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     out.width = w_;
@@ -164,6 +168,7 @@ class GLRenderer final : public Renderer {
   }
 
   void endFrame() override {
+    immediate_.flush();
     if (platform_.isWindow()) {
       resolve();
       int fw = 0, fh = 0;

@@ -206,6 +206,21 @@ void draw() {
     beginShape();  // a polygon with no area
     vertex(10, 140); vertex(100, 140); vertex(190, 140); vertex(100, 140);
     endShape(CLOSE);
+  } else if (starts("batch_")) {  // batch_joined / batch_split: overlapping outlined quads
+    lights();
+    stroke(255);
+    strokeWeight(3);
+    for (int i = 0; i < 3; i++) {
+      // batch_split changes shininess between shapes: no light has a specular colour, so the
+      // picture is the same, but each shape then needs its own draw (different uniforms).
+      if (sceneCase == "batch_split") shininess(float(1 + i));
+      pushMatrix();
+      translate(30.0f * i, 20.0f * i, 0);
+      rotateZ(0.2f * i);
+      fill(80 * i, 200 - 60 * i, 120);
+      quad(40, 20, 120, 90);
+      popMatrix();
+    }
   } else if (sceneCase == "bad_input") {
     badInput();
     quad(40, 30, 160, 120);  // the sketch goes on: this one is drawn

@@ -221,6 +221,21 @@ TEST(ShapePixels, ApplyMatrixEqualsTranslateAndRotate) {
   EXPECT_GT(turned, 1000);  // the rotation shows (so the comparison can fail)
 }
 
+// Consecutive shapes are drawn as one batch in eye space (gl_immediate.h): fills first, then
+// outlines, as P3D's flush. The picture must be the one shape-by-shape drawing gives.
+TEST(ShapePixels, BatchedShapesLookTheSameAsSeparateDraws) {
+  SceneRun joined = run("batch_joined"), split = run("batch_split");
+  ASSERT_RAN(joined);
+  ASSERT_RAN(split);
+  int differ = 0, drawn = 0;
+  for (size_t i = 0; i < joined.img.rgba.size(); i += 4) {
+    differ += std::abs(joined.img.rgba[i] - split.img.rgba[i]) > 1 || std::abs(joined.img.rgba[i + 1] - split.img.rgba[i + 1]) > 1;
+    drawn += joined.img.rgba[i] != 32;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(drawn, 10000);
+}
+
 // Issue 5: normal() n at one vertex and -n at another, so the interpolated normal shrinks
 // through zero inside. Phong shading must renormalise it (each half exactly lit or dark, not a
 // blend), Gouraud must blend the vertex colours, and no pixel may fall below the ambient floor.
