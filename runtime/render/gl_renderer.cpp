@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "gl_immediate.h"
 #include "gl_text.h"
 #include "shader_cache.h"
 
@@ -69,6 +70,7 @@ class GLRenderer final : public Renderer {
                                    "x multisampled buffers; drawing without multisampling");
     }
     if (!shaders_.init(error)) return false;
+    immediate_.init(shaders_, counters, w, h);
     return true;
   }
 
@@ -130,6 +132,7 @@ class GLRenderer final : public Renderer {
     glFrontFace(GL_CW);
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
+    immediate_.beginFrame();
     if (clearColor) {
       clear(color);
     } else {
@@ -138,11 +141,17 @@ class GLRenderer final : public Renderer {
   }
 
   void clear(glm::vec4 c) override {
+    immediate_.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void draw(const DrawCall& dc) override {
+    if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
+      immediate_.add(dc);
+      return;
+    }
+    immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
     const GpuMesh& gm = upload(*dc.mesh);
@@ -169,12 +178,14 @@ class GLRenderer final : public Renderer {
   }
 
   void drawGlyphs(const GlyphBatch& batch) override {
+    immediate_.flush();  // the shapes before this text go first
     counters.drawCalls++;
     counters.triangles += long(batch.vertices.size() / 15);
     text_.draw(batch);
   }
 
   bool readPixels(Image& out) override {
+    immediate_.flush();
     resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     out.width = w_;
@@ -197,6 +208,7 @@ class GLRenderer final : public Renderer {
   }
 
   void endFrame() override {
+    immediate_.flush();
     if (platform_.isWindow()) {
       resolve();
       int fw = 0, fh = 0;
@@ -290,6 +302,7 @@ class GLRenderer final : public Renderer {
   long useClock_ = 0;
   ShaderCache shaders_;
   GlText text_;  // text() (gl_text.cpp)
+  ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
 };
 
 }  // namespace

@@ -8,6 +8,10 @@
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;    // vertex normal, or the face normal (flat)
 layout(location = 2) in vec3 polygonCenter;  // flat shading: the point the polygon is lit at
+#if VERTEX_COLORS
+layout(location = 3) in vec4 vertexKd;  // beginShape(): the fill at each vertex()
+layout(location = 4) in vec3 vertexKa;  // and the ambient
+#endif
 
 uniform mat4 modelview;    // object -> eye
 uniform mat4 projection;
@@ -17,6 +21,10 @@ out vec4 vertColor;
 out vec4 backVertColor;
 
 void main() {
+#if VERTEX_COLORS
+  kd = vertexKd;
+  ka = vertexKa;
+#endif
   vec4 eyePos = modelview * vec4(position, 1.0);
   gl_Position = projection * eyePos;
 #if FLAT_SHADING_METHOD
@@ -24,7 +32,13 @@ void main() {
 #else
   vec3 ecVertex = eyePos.xyz;
 #endif
-  vec3 ecNormal = normalize(normalMatrix * normal);
+  // A normal the modelview flattens to nothing (normal(1, 0, 0) under scale(1, 1, 0)) has no
+  // direction: normalize() would give NaN, so fall back to the normal facing the eye, as
+  // p3d_phong.frag does for an interpolated normal that vanishes.
+  vec3 n = normalMatrix * normal;
+  float len = length(n);
+  vec3 toEye = length(ecVertex) > 0.0 ? -normalize(ecVertex) : vec3(0.0, 0.0, 1.0);
+  vec3 ecNormal = len > 0.0 ? n / len : toEye;
   vertColor = vec4(shade(ecVertex, ecNormal), kd.a);
 #if TWO_SIDED
   backVertColor = vec4(shade(ecVertex, -ecNormal), kd.a);  // back faces are lit with -N
