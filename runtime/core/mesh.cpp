@@ -68,6 +68,8 @@ Mesh buildSphereMesh(int ures, int vres) {
   Mesh mesh;
   mesh.key = (uint64_t(1) << 62) | (uint64_t(U) << 31) | uint64_t(V);
   mesh.closedConvex = true;
+  mesh.sphereU = U;
+  mesh.sphereV = V;
   auto add = [&](float x, float y, float z) {
     mesh.positions.insert(mesh.positions.end(), {x, y, z});
     mesh.normals.insert(mesh.normals.end(), {x, y, z});

@@ -19,6 +19,7 @@ struct Mesh {
   std::vector<uint32_t> lines;     // 2 indices per stroke edge
   std::vector<float> centroids;    // flat-shading copies only: xyz of each vertex's triangle centroid
   bool closedConvex = false;       // true for sphere and box: back faces are hidden from outside
+  int sphereU = 0, sphereV = 0;    // spheres: the (clamped) detail, for the ray caster's grid
   int vertexCount() const { return int(positions.size() / 3); }
   int triangleCount() const { return int(triangles.size() / 3); }
 };

@@ -15,6 +15,7 @@
 
 #include "../core/message.h"
 #include "shader_cache.h"
+#include "sphere_raycast.h"
 
 namespace p3d {
 
@@ -81,6 +82,7 @@ class GLRenderer final : public Renderer {
       return false;
     }
     if (!shaders_.init(error)) return false;
+    if (fastOn_) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
     return true;
   }
 
@@ -97,6 +99,7 @@ class GLRenderer final : public Renderer {
     glFrontFace(GL_CW);
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
+    fast_.beginFrame();
     if (clearColor) {
       clear(color);
     } else {
@@ -112,6 +115,7 @@ class GLRenderer final : public Renderer {
   void draw(const DrawCall& dc) override {
     const Material& m = dc.material;
     counters.drawCalls++;
+    if (fastOn_ && fast_.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = shaders_.fill(dc);
@@ -250,6 +254,8 @@ class GLRenderer final : public Renderer {
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
   ShaderCache shaders_;
+  SphereRaycaster fast_{SphereRaycaster::modeFromEnvironment()};
+  bool fastOn_ = SphereRaycaster::modeFromEnvironment() != SphereRaycaster::Mode::Off;
 };
 
 }  // namespace

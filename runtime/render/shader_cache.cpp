@@ -72,13 +72,14 @@ GLuint compile(GLenum type, const std::string& src, const std::string& what) {
   return sh;
 }
 
-Program link(const std::string& vs, const std::string& fs, const std::string& what) {
+Program link(const std::string& vs, const std::string& fs, const std::string& what, const char* feedback = nullptr) {
   Program p;
   GLuint v = compile(GL_VERTEX_SHADER, vs, what + " (vertex)");
   GLuint f = compile(GL_FRAGMENT_SHADER, fs, what + " (fragment)");
   p.id = glCreateProgram();
   glAttachShader(p.id, v);
   glAttachShader(p.id, f);
+  if (feedback) glTransformFeedbackVaryings(p.id, 1, &feedback, GL_INTERLEAVED_ATTRIBS);
   glLinkProgram(p.id);
   glDeleteShader(v);
   glDeleteShader(f);
@@ -147,6 +148,22 @@ std::string lightBlocks(const DrawCall& dc) {
   return code;
 }
 
+std::string litLibrary(const DrawCall& dc, const char* header) {
+  const Material& m = dc.material;
+  std::string shade = glsl::p3d_shade_glsl;
+  const std::string marker = "//@LIGHTS@";
+  shade.replace(shade.find(marker), marker.size(), lightBlocks(dc));
+  return std::string(header) + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
+         (dc.allTerms ? std::string("#define SPECULAR_MODEL_UNIFORM 1\n")
+                      : "#define SPECULAR_MODEL " + std::to_string(int(m.specularModel)) + "\n") +
+         "#define FLAT_SHADING_METHOD " + (m.shadingMethod == ShadingMethod::Flat ? "1" : "0") + "\n" +
+         glsl::p3d_lighting_glsl + glsl::shading_models_glsl + shade;
+}
+
+Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what, const char* feedback) {
+  return link(vs, fs, what, feedback);
+}
+
 bool ShaderCache::init(std::string&) {
   line_ = link(std::string(kHeader) + glsl::p3d_line_vert, std::string(kHeader) + glsl::p3d_line_frag, "line");
   return true;
@@ -162,19 +179,12 @@ const Program& ShaderCache::fill(const DrawCall& dc) {
     fs = std::string(kHeader) + glsl::p3d_color_frag;
   } else {
     const Material& m = dc.material;
-    std::string shade = glsl::p3d_shade_glsl;
-    const std::string marker = "//@LIGHTS@";
-    shade.replace(shade.find(marker), marker.size(), lightBlocks(dc));
-    std::string lib = std::string(kHeader) + "#define TWO_SIDED " + (dc.cullBackFaces ? "0" : "1") + "\n" +
-                      (dc.allTerms ? std::string("#define SPECULAR_MODEL_UNIFORM 1\n")
-                                   : "#define SPECULAR_MODEL " + std::to_string(int(m.specularModel)) + "\n") +
-                      "#define FLAT_SHADING_METHOD " + (m.shadingMethod == ShadingMethod::Flat ? "1" : "0") + "\n" +
-                      glsl::p3d_lighting_glsl + glsl::shading_models_glsl;
+    std::string lib = litLibrary(dc, kHeader);
     if (m.shadingMethod == ShadingMethod::Phong) {  // light every pixel
       vs = std::string(kHeader) + glsl::p3d_phong_vert;
-      fs = lib + shade + glsl::p3d_phong_frag;
+      fs = lib + glsl::p3d_phong_frag;
     } else {  // light vertices (Gouraud) or polygons (flat)
-      vs = lib + shade + glsl::p3d_light_vert;
+      vs = lib + glsl::p3d_light_vert;
       fs = std::string(kHeader) + glsl::p3d_color_frag;
     }
   }

@@ -31,6 +31,14 @@ std::string variantKey(const DrawCall& dc);
 // The generated GLSL for a key's light blocks (exposed for tests and curious students).
 std::string lightBlocks(const DrawCall& dc);
 
+// --- used by the sphere ray caster (sphere_raycast.cpp) ---
+// "#version" header + defines + p3d_lighting + shading_models + p3d_shade with this call's
+// light blocks: everything a shader needs to call shade(P, N) as the mesh path does.
+std::string litLibrary(const DrawCall& dc, const char* header);
+// Compiles and links; `feedback` names a vertex output captured by transform feedback.
+Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what,
+                     const char* feedback = nullptr);
+
 class ShaderCache {
  public:
   bool init(std::string& error);

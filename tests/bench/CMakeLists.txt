@@ -2,3 +2,6 @@
 add_executable(bench_sketches bench_sketches.cpp)
 add_dependencies(bench_sketches ${P3D_CHAPTER_SKETCHES} all_models fig13_05_cook_torrance_metals)
 add_custom_target(bench COMMAND bench_sketches DEPENDS bench_sketches ${P3D_CHAPTER_SKETCHES} USES_TERMINAL)
+# The ray caster against the mesh path (README "Speed"): bench_fast.
+add_executable(bench_fast bench_fast.cpp)
+add_dependencies(bench_fast ${P3D_CHAPTER_SKETCHES} bench_floor)

@@ -1,0 +1,21 @@
+# The sphere ray caster (runtime/render/sphere_raycast.cpp) against the mesh path: one test
+# sketch rendering many scenes (kept out of bin/) and the chapter sketches, both ways.
+set(P3D_RAYCAST_DIR ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+add_executable(p3d_raycast_scenes raycast_scenes.cpp)
+target_link_libraries(p3d_raycast_scenes PRIVATE p3d)
+target_compile_options(p3d_raycast_scenes PRIVATE ${P3D_WARNINGS})
+set_target_properties(p3d_raycast_scenes PROPERTIES OUTPUT_NAME raycast_scenes RUNTIME_OUTPUT_DIRECTORY ${P3D_RAYCAST_DIR})
+
+add_executable(test_raycast test_raycast.cpp)
+target_include_directories(test_raycast PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(test_raycast PRIVATE p3d_core GTest::gtest_main)
+target_compile_options(test_raycast PRIVATE ${P3D_WARNINGS})
+target_compile_definitions(test_raycast PRIVATE P3D_RAYCAST_SCENES="$<TARGET_FILE:p3d_raycast_scenes>"
+                           P3D_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           P3D_SINGLE_SAMPLE_DIR="${CMAKE_BINARY_DIR}/tests/pixels/single-sample")
+add_dependencies(test_raycast p3d_raycast_scenes ${P3D_CHAPTER_SKETCHES})
+foreach(sketch ${P3D_CHAPTER_SKETCHES})
+  add_dependencies(test_raycast p3d_pixels_${sketch}_1x)  # tests/pixels: single-sampled builds
+endforeach()
+gtest_discover_tests(test_raycast TEST_PREFIX "raycast." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS raycast TIMEOUT 300)

@@ -1,0 +1,186 @@
+// test_raycast.cpp - the sphere ray caster (runtime/render/sphere_raycast.cpp) against the
+// mesh path it replaces (P3D_FAST=0), which tests/pixels checks against the double-precision
+// reference. Every scene is rendered both ways by the same executable:
+//  * raycast_scenes: 87 configurations (raycast_configs.h): details 3..200 and uneven ones,
+//    flat / Gouraud / Phong shading, all six specular models, five light directions, several
+//    sizes and places, perspective and ortho; each as a coverage frame and a shaded frame;
+//  * the four chapter sketches at five mouse positions, 4x MSAA and single-sampled.
+// What must hold:
+//  * inside the silhouette (pixels whose 3x3 neighbourhood is fully covered both ways): every
+//    channel within 1 level, but for at most kInteriorOutliers pixels a frame at 2 levels.
+//    The two paths compute the same interpolation in a different order of float operations
+//    (and the rasteriser from vertices snapped to 1/256 pixel), so a value within a hair of
+//    k + 0.5 rounds either way: one 8-bit level is what "within half a level" looks like after
+//    rounding. The rare 2: a pixel on a facet edge where the extrapolated colour planes are
+//    steep (seen once in the 87 scenes: sphereDetail 15, Blinn). Never more than 2;
+//  * the silhouette: per frame, the samples covered one way and not the other are at most
+//    kSilhouetteSamples. The rasteriser snaps vertices to 1/256 pixel and applies its fill
+//    rule; the ray caster tests each sample's ray against the exact float facet, with the fill
+//    rule for samples exactly on the snapped rim edge: a sample within float noise of the edge
+//    can go either way (0 to 7 seen per frame), nothing else;
+//  * flat shading is not ray-cast: identical pixels;
+//  * the fast path really runs (counters: 2 triangles a sphere) and P3D_FAST=0 turns it off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "core/png_io.h"
+#include "raycast_configs.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSilhouetteSamples = 8;
+constexpr int kInteriorOutliers = 2;
+
+fs::path tempDir() {
+  static fs::path dir = [] {
+    std::string t = (fs::temp_directory_path() / "p3d-raycast-XXXXXX").string();
+    char* made = mkdtemp(t.data());
+    return fs::path(made ? made : t);
+  }();
+  return dir;
+}
+
+// Runs `exe` headless; returns its stdout (the --stats/--counters lines) or "" on failure.
+std::string run(const std::string& exe, const std::string& env, const std::string& args) {
+  std::string cmd = env + " '" + exe + "' --headless --counters " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return "";
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  return pclose(p) == 0 ? out : "";
+}
+
+p3d::Image load(const fs::path& path) {
+  p3d::Image img;
+  std::string err;
+  EXPECT_TRUE(p3d::readPng(path.string(), img, err)) << path << ": " << err;
+  return img;
+}
+
+struct Diff {
+  int worstInterior = 0, worstX = -1, worstY = -1, over1 = 0;
+  long sampleMismatch = 0;
+};
+
+int samplesAt(const p3d::Image& cov, int x, int y) {
+  if (x < 0 || y < 0 || x >= cov.width || y >= cov.height) return 0;
+  return (cov.rgba[(size_t(y) * size_t(cov.width) + size_t(x)) * 4] * 4 + 127) / 255;
+}
+
+// Coverage frames give each pixel's covered samples (value * 4 / 255). Shaded frames are
+// compared inside the silhouette: where the pixel and its eight neighbours are fully covered
+// both ways (a rim pixel is judged by its coverage: the two programs of one path round the
+// last bit of a near-tie sample differently, and the pixel's colour follows its samples).
+Diff compare(const p3d::Image& covFast, const p3d::Image& covMesh, const p3d::Image& fast, const p3d::Image& mesh) {
+  Diff d;
+  for (int y = 0; y < fast.height; y++)
+    for (int x = 0; x < fast.width; x++) {
+      size_t i = (size_t(y) * size_t(fast.width) + size_t(x)) * 4;
+      d.sampleMismatch += std::abs(samplesAt(covFast, x, y) - samplesAt(covMesh, x, y));
+      bool interior = true;
+      for (int dy = -1; dy <= 1; dy++)
+        for (int dx = -1; dx <= 1; dx++)
+          interior = interior && samplesAt(covFast, x + dx, y + dy) == 4 && samplesAt(covMesh, x + dx, y + dy) == 4;
+      if (!interior) continue;
+      int pixelWorst = 0;
+      for (int c = 0; c < 3; c++) pixelWorst = std::max(pixelWorst, std::abs(int(fast.rgba[i + size_t(c)]) - int(mesh.rgba[i + size_t(c)])));
+      if (pixelWorst > d.worstInterior) d.worstInterior = pixelWorst, d.worstX = x, d.worstY = y;
+      d.over1 += pixelWorst > 1;
+    }
+  return d;
+}
+
+class Raycast : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const int frames = 2 * raycast::kConfigCount;
+    for (const char* way : {"fast", "mesh"}) {
+      std::string env = std::string(way) == "fast" ? "P3D_FAST=1" : "P3D_FAST=0";
+      std::string out = run(P3D_RAYCAST_SCENES, env, "--frames " + std::to_string(frames) + " --out '" +
+                                                         (tempDir() / (std::string(way) + "-####.png")).string() + "'");
+      ok_ = ok_ && !out.empty();
+    }
+  }
+  static fs::path frame(const char* way, int n) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s-%04d.png", way, n);
+    return tempDir() / name;
+  }
+  static bool ok_;
+};
+bool Raycast::ok_ = true;
+
+TEST_F(Raycast, ScenesMatchTheMeshPath) {
+  ASSERT_TRUE(ok_) << "raycast_scenes did not run";
+  int compared = 0;
+  for (int c = 0; c < raycast::kConfigCount; c++) {
+    const raycast::Config k = raycast::config(c);
+    p3d::Image covF = load(frame("fast", 2 * c + 1)), covM = load(frame("mesh", 2 * c + 1));
+    p3d::Image f = load(frame("fast", 2 * c + 2)), m = load(frame("mesh", 2 * c + 2));
+    ASSERT_EQ(f.rgba.size(), m.rgba.size());
+    Diff d = compare(covF, covM, f, m);
+    EXPECT_LE(d.worstInterior, 2) << raycast::describe(k) << ": interior pixel (" << d.worstX << "," << d.worstY
+                                  << ") differs by " << d.worstInterior << " levels";
+    EXPECT_LE(d.over1, kInteriorOutliers) << raycast::describe(k) << ": " << d.over1
+                                          << " interior pixels differ by more than 1 level";
+    EXPECT_LE(d.sampleMismatch, kSilhouetteSamples) << raycast::describe(k) << ": " << d.sampleMismatch
+                                                    << " samples covered one way only";
+    if (k.method == 0) {
+      EXPECT_TRUE(f.rgba == m.rgba) << raycast::describe(k) << ": flat shading must not be ray-cast";
+    }
+    compared++;
+  }
+  EXPECT_EQ(compared, raycast::kConfigCount);
+}
+
+struct Sketch {
+  const char* path;
+  const char* name;
+};
+
+TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
+  const Sketch sketches[] = {{P3D_BIN_DIR "/ambient", "ambient"},
+                             {P3D_BIN_DIR "/specular", "specular"},
+                             {P3D_BIN_DIR "/shininess", "shininess"},
+                             {P3D_BIN_DIR "/emissive", "emissive"},
+                             {P3D_SINGLE_SAMPLE_DIR "/ambient", "ambient-1x"},
+                             {P3D_SINGLE_SAMPLE_DIR "/specular", "specular-1x"},
+                             {P3D_SINGLE_SAMPLE_DIR "/shininess", "shininess-1x"},
+                             {P3D_SINGLE_SAMPLE_DIR "/emissive", "emissive-1x"}};
+  const char* mice[] = {"0,0", "100,75", "200,150", "333,250", "399,299"};
+  for (const Sketch& s : sketches)
+    for (const char* mouse : mice) {
+      std::string tag = std::string(s.name) + "-" + mouse;
+      fs::path pf = tempDir() / (tag + "-fast.png"), pm = tempDir() / (tag + "-mesh.png");
+      std::string args = std::string("--frames 2 --mouse ") + mouse + " --out '";
+      std::string of = run(s.path, "P3D_FAST=1", args + pf.string() + "'");
+      std::string om = run(s.path, "P3D_FAST=0", args + pm.string() + "'");
+      ASSERT_FALSE(of.empty() || om.empty()) << tag << " did not run";
+      // The fast path is in use (2 triangles a sphere) and P3D_FAST=0 is the mesh path.
+      EXPECT_NE(of.find("counters: triangles=" + std::string(std::string(s.name).rfind("specular", 0) == 0 ? "4" : "2") + " "),
+                std::string::npos) << tag << ": " << of;
+      EXPECT_EQ(om.find("counters: triangles=2 "), std::string::npos) << tag << ": " << om;
+      p3d::Image f = load(pf), m = load(pm);
+      ASSERT_EQ(f.rgba.size(), m.rgba.size());
+      // No coverage frames here: compare pixels, and count those more than 1 level apart
+      // (silhouette pixels where one sample went the other way: a quarter of the contrast;
+      // each costs one sample, so the silhouette bound applies).
+      int far = 0;
+      for (size_t i = 0; i < f.rgba.size(); i += 4) {
+        int e = 0;
+        for (int c = 0; c < 3; c++) e = std::max(e, std::abs(int(f.rgba[i + size_t(c)]) - int(m.rgba[i + size_t(c)])));
+        far += e > 1;
+      }
+      EXPECT_LE(far, kSilhouetteSamples) << tag << ": " << far << " pixels differ by more than 1 level";
+    }
+}
+
+}  // namespace
