@@ -261,6 +261,10 @@ void SphereRaycaster::init(int width, int height, int samples) {
   glGenVertexArrays(1, &s.emptyVao);
 }
 
+// Gouraud spheres ray-cast per frame at most (each needs its own lit-colour buffer, up to
+// 720 x 720 x 16 bytes).
+constexpr int kMaxColourBuffers = 32;
+
 // Auto mode: ray-cast a sphere only with more than this many front triangles per covered pixel.
 constexpr double kAutoRatio = 1.5;
 
@@ -287,7 +291,9 @@ bool SphereRaycaster::draw(const DrawCall& dc, FrameCounters& counters) {
   if (!rm.usable) return false;
 
   GLuint colourTexture = 0;
-  if (dc.lights.enabled && m.shadingMethod == ShadingMethod::Gouraud) {
+  const bool gouraud = dc.lights.enabled && m.shadingMethod == ShadingMethod::Gouraud;
+  if (gouraud && drawInFrame_ >= kMaxColourBuffers) return false;  // bounded memory: the mesh draws the rest
+  if (gouraud) {
     // Light every vertex with the mesh path's own vertex shader, captured.
     ColourBuffer& cb = s.colourBuffer(drawInFrame_++, size_t(rm.vertices) * 16);
     const Program& lp = s.lightingProgram(dc);
