@@ -18,6 +18,7 @@
 #include "gl_text.h"
 #include "../platform/window_map.h"
 #include "shader_cache.h"
+#include "sphere_raycast.h"
 
 namespace p3d {
 
@@ -72,6 +73,7 @@ class GLRenderer final : public Renderer {
     }
     if (!shaders_.init(error)) return false;
     immediate_.init(shaders_, counters, w, h);
+    if (fastOn_) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
     return true;
   }
 
@@ -134,6 +136,7 @@ class GLRenderer final : public Renderer {
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
     immediate_.beginFrame();
+    fast_.beginFrame();
     if (clearColor) {
       clear(color);
     } else {
@@ -155,6 +158,7 @@ class GLRenderer final : public Renderer {
     immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
+    if (fastOn_ && fast_.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = shaders_.fill(dc);
@@ -312,6 +316,8 @@ class GLRenderer final : public Renderer {
   ShaderCache shaders_;
   GlText text_;  // text() (gl_text.cpp)
   ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
+  SphereRaycaster fast_{SphereRaycaster::modeFromEnvironment()};
+  bool fastOn_ = SphereRaycaster::modeFromEnvironment() != SphereRaycaster::Mode::Off;
 };
 
 }  // namespace
