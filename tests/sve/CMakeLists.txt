@@ -1,13 +1,13 @@
 # speed-vs-error (runtime/tools): the ray-cast reference on its own and sphereDetailAuto()'s
-# rules (test_raycast, no GL), and the tool's --quick sweep: the CSV contract, agreement with
+# rules (test_sve_reference, no GL), and the tool's --quick sweep: the CSV contract, agreement with
 # GL at high detail under Phong shading, the convergence orders (test_sweep, headless GL).
-add_executable(test_raycast test_raycast.cpp ${CMAKE_SOURCE_DIR}/tests/pixels/chapter_scenes.cpp
+add_executable(test_sve_reference test_sve_reference.cpp ${CMAKE_SOURCE_DIR}/tests/pixels/chapter_scenes.cpp
                ${CMAKE_SOURCE_DIR}/runtime/tools/sve_scenes.cpp ${CMAKE_SOURCE_DIR}/tests/unit/sketch_stubs.cpp)
-target_include_directories(test_raycast PRIVATE ${CMAKE_SOURCE_DIR}/runtime ${CMAKE_SOURCE_DIR}/tests/unit
+target_include_directories(test_sve_reference PRIVATE ${CMAKE_SOURCE_DIR}/runtime ${CMAKE_SOURCE_DIR}/tests/unit
                            ${CMAKE_SOURCE_DIR}/tests/pixels)
-target_link_libraries(test_raycast PRIVATE p3d_raycast p3d_reference p3d_core GTest::gtest_main)
-target_compile_options(test_raycast PRIVATE ${P3D_WARNINGS})
-gtest_discover_tests(test_raycast TEST_PREFIX "sve." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+target_link_libraries(test_sve_reference PRIVATE p3d_raycast p3d_reference p3d_core GTest::gtest_main)
+target_compile_options(test_sve_reference PRIVATE ${P3D_WARNINGS})
+gtest_discover_tests(test_sve_reference TEST_PREFIX "sve." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 
 add_executable(test_sve_sweep test_sweep.cpp)
 target_link_libraries(test_sve_sweep PRIVATE GTest::gtest_main)
