@@ -126,6 +126,9 @@ std::string minutes(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The sweep measures what each tessellation costs through the rasteriser, so the ray-cast
+  // fast path (which draws dense spheres as 2 triangles) is off here.
+  setenv("P3D_FAST", "0", 1);
   Options opt;
   for (int i = 1; i < argc; i++) {
     const std::string a = argv[i];
