@@ -1,5 +1,5 @@
 // vertex_shapes.cpp - beginShape()/vertex()/normal()/endShape(), line(), point(),
-// strokeWeight(), applyMatrix(), pushStyle()/popStyle().
+// strokeWeight(), strokeCap(), applyMatrix(), pushStyle()/popStyle().
 //
 // P3D's rules (PGraphics / PGraphicsOpenGL):
 // - vertex() takes the fill, stroke, strokeWeight, ambient and normal current at that call;
@@ -145,6 +145,7 @@ void endShape(int mode) {
   }
   const auto& m = s.material;
   auto g = std::make_shared<p3d::ImmediateGeometry>();
+  g->roundPoints = s.strokeCap == ROUND;
   std::vector<glm::vec3> pos(static_cast<size_t>(n));
   for (int i = 0; i < n; i++) pos[size_t(i)] = vs[size_t(i)].position;
 
@@ -225,6 +226,7 @@ void point(float x, float y, float z) {
   }
   if (!s.material.hasStroke) return;  // points take the stroke colour
   auto g = std::make_shared<p3d::ImmediateGeometry>();
+  g->roundPoints = s.strokeCap == ROUND;  // Tessellator.tessellatePoints: round or square
   g->pointPositions = {x, y, z};
   pushRGBA(g->pointColors, s.material.stroke);
   g->pointWeights = {s.strokeWeight};
@@ -244,6 +246,14 @@ void strokeWeight(float weight) {
     weight = kMaxStrokeWeight;
   }
   s.strokeWeight = weight;
+}
+
+void strokeCap(int cap) {
+  if (cap != SQUARE && cap != ROUND && cap != PROJECT) {
+    p3d::warnOnce("strokeCap:bad", "strokeCap(" + std::to_string(cap) + "): use SQUARE, PROJECT or ROUND; ignored");
+    return;
+  }
+  ctx().state.strokeCap = cap;
 }
 
 void applyMatrix(float n00, float n01, float n02, float n03, float n10, float n11, float n12, float n13,
@@ -269,7 +279,7 @@ void pushStyle() {
     p3d::warnOnce("pushStyle:overflow", "pushStyle(): too many calls (more than 64 without popStyle()); ignored");
     return;
   }
-  s.styleStack.push_back({s.material, s.strokeWeight});
+  s.styleStack.push_back({s.material, s.strokeWeight, s.strokeCap});
 }
 
 void popStyle() {
@@ -282,5 +292,6 @@ void popStyle() {
   s.material = s.styleStack.back().material;
   s.material.setAmbient = setAmbient;
   s.strokeWeight = s.styleStack.back().strokeWeight;
+  s.strokeCap = s.styleStack.back().strokeCap;
   s.styleStack.pop_back();
 }

@@ -73,6 +73,7 @@ struct State {
 
   // --- beginShape()/vertex()/line()/point() (api/vertex_shapes.cpp) ---
   float strokeWeight = 1;          // persists across frames (PGraphics default 1)
+  int strokeCap = 2;               // processing.h ROUND (PGraphics default)
   glm::vec3 normal{0, 0, 1};       // the current normal(): (0, 0, 1) at each frame start
   struct ShapeVertex {
     glm::vec3 position, normal;
@@ -89,6 +90,7 @@ struct State {
   struct Style {                   // pushStyle()/popStyle()
     Material material;
     float strokeWeight;
+    int strokeCap;
   };
   std::vector<Style> styleStack;
 

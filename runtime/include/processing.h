@@ -280,6 +280,10 @@ void line(float x1, float y1, float z1, float x2, float y2, float z2);
 void point(float x, float y);
 void point(float x, float y, float z);
 void strokeWeight(float weight);  // in pixels, default 1
+constexpr int SQUARE = 1;   // strokeCap() values (PConstants)
+constexpr int ROUND = 2;
+constexpr int PROJECT = 4;
+void strokeCap(int cap);    // P3D: ROUND (default) draws round points, SQUARE and PROJECT square ones
 // Multiplies the modelview by this matrix, given row by row as Processing's n00 ... n33.
 void applyMatrix(float n00, float n01, float n02, float n03, float n10, float n11, float n12, float n13,
                  float n20, float n21, float n22, float n23, float n30, float n31, float n32, float n33);

@@ -70,6 +70,9 @@ void draw() {
   // --- vertex shapes, lines, points (runtime/api/vertex_shapes.cpp) ---
   pushStyle();
   strokeWeight(2);
+  strokeCap(SQUARE);
+  strokeCap(PROJECT);
+  strokeCap(ROUND);
   for (int kind : {POINTS, LINES, TRIANGLES, TRIANGLE_FAN, TRIANGLE_STRIP, QUADS, QUAD_STRIP}) {
     beginShape(kind);
     for (int i = 0; i < 8; i++) {

@@ -68,6 +68,7 @@ void draw() {
   background(32);
   noStroke();
   strokeWeight(1);
+  strokeCap(ROUND);
   fill(200, 120, 80);
   if (sceneCase == "unlit_quad") {
     quad(40, 30, 160, 120);
@@ -115,8 +116,9 @@ void draw() {
     line(30, y, 170, y);
     line(100, 10, 0, 100, 40, 0);  // a vertical one, 3D form
     line(20, 100, 60, 140);        // a diagonal one (45 degrees)
-  } else if (sceneCase == "points") {
+  } else if (sceneCase == "points" || sceneCase == "points_square") {
     lights();
+    if (sceneCase == "points_square") strokeCap(SQUARE);
     stroke(0, 255, 0);
     point(50.5f, 40.5f);        // weight 1: one pixel
     strokeWeight(10);
@@ -139,6 +141,13 @@ void draw() {
     vertex(160, 30);
     vertex(160, 120);
     endShape();
+  } else if (sceneCase == "projective" || sceneCase == "projective_ref") {
+    // applyMatrix() with a bottom row (0, 0, 0, 2): the homogeneous point (x, y, z, 2) is
+    // (x, y, z) / 2, the same as scale(0.5); drawn on the GPU (not batched, see gl_immediate.h).
+    translate(100, 75, 0);
+    if (sceneCase == "projective") applyMatrix(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2);
+    else scale(0.5f);
+    quad(-100, -80, 100, 80);
   } else if (starts("rot_")) {  // rot_ref / rot_apply / rot_none: a lit, turned quad
     lights();
     if (sceneCase == "rot_ref") {

@@ -194,6 +194,28 @@ TEST(ShapePixels, PointsAreOnePixelAndADiscOfTheWeight) {
   EXPECT_EQ(want, 80);
 }
 
+TEST(ShapePixels, SquarePointsWithStrokeCapSquare) {
+  SceneRun r = run("points_square");
+  ASSERT_RAN(r);
+  int disc = 0;
+  for (int y = 0; y < 150; y++)
+    for (int x = 80; x < 200; x++) disc += isRGB(r.at(x, y), 0, 255, 0);
+  EXPECT_EQ(disc, 100);  // 115..125 x 75..85: centres 115.5 .. 124.5, 10 x 10
+  EXPECT_TRUE(isRGB(r.at(115, 75), 0, 255, 0));  // a corner the disc leaves out
+}
+
+TEST(ShapePixels, ProjectiveApplyMatrix) {
+  SceneRun p = run("projective"), ref = run("projective_ref");
+  ASSERT_RAN(p);
+  ASSERT_RAN(ref);
+  int differ = 0, inside = 0;
+  for (size_t i = 0; i < p.img.rgba.size(); i++) differ += p.img.rgba[i] != ref.img.rgba[i];
+  for (int y = 0; y < 150; y++)
+    for (int x = 0; x < 200; x++) inside += isRGB(p.at(x, y), 200, 120, 80);
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(inside, 100 * 80);  // a 100 x 80 quad centred at (100, 75)
+}
+
 TEST(ShapePixels, OutlineClosesOnlyWithClose) {
   SceneRun closed = run("outline"), open = run("outline_open");
   ASSERT_RAN(closed);

@@ -301,6 +301,7 @@ TEST(Shapes, PushStylePopStyle) {
   fill(1, 2, 3);
   strokeWeight(5);
   pushStyle();
+  strokeCap(SQUARE);
   fill(200);
   noStroke();
   strokeWeight(9);
@@ -309,7 +310,11 @@ TEST(Shapes, PushStylePopStyle) {
   EXPECT_EQ(ctx().state.material.fill.g, 2 / 255.0f);
   EXPECT_TRUE(ctx().state.material.hasStroke);
   EXPECT_EQ(ctx().state.strokeWeight, 5.0f);
+  EXPECT_EQ(ctx().state.strokeCap, ROUND);
   EXPECT_EQ(ctx().state.material.shininess, 1.0f);
+  strokeCap(99);
+  EXPECT_EQ(warnCount("strokeCap:bad"), 1);
+  EXPECT_EQ(ctx().state.strokeCap, ROUND);
 }
 
 TEST(Shapes, BadInputWarnsAndFallsBack) {
