@@ -15,6 +15,8 @@
 
 #include "../core/message.h"
 #include "gl_immediate.h"
+#include "gl_text.h"
+#include "../platform/window_map.h"
 #include "shader_cache.h"
 
 namespace p3d {
@@ -39,10 +41,7 @@ class GLRenderer final : public Renderer {
   GLRenderer(Platform& p) : platform_(p) {}
   ~GLRenderer() override {
     for (auto& [k, m] : meshes_) release(m);
-    GLuint fbos[] = {drawFbo_, resolveFbo_};
-    glDeleteFramebuffers(2, fbos);
-    GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
-    glDeleteRenderbuffers(3, rbs);
+    freeTargets();
   }
 
   bool init(int w, int h, int samples, std::string& error) {
@@ -51,8 +50,39 @@ class GLRenderer final : public Renderer {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     if (samples > maxSamples) samples = maxSamples;
-    multisampled_ = samples > 1;
+    // Colour and depth/stencil cost 4 + 4 bytes per sample, the resolve buffer 4 per pixel.
+    // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
+    // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
+    const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
+    double mib = double(w) * h * (8.0 * samples + 4) / (1 << 20);
+    if (samples > 1 && mib > kBufferBudgetMiB) {
+      warnOnce("size:samples", call + ": " + "multisampling would need at least " +
+                                   std::to_string(long(mib)) + " MB of buffers; drawing without it (as noSmooth())");
+      samples = 1;
+    }
+    if (!makeTargets(samples)) {
+      freeTargets();
+      if (samples == 1 || !makeTargets(1)) {
+        error = call + ": could not create a " + std::to_string(w) + "x" + std::to_string(h) +
+                " framebuffer (out of memory, or larger than this OpenGL allows)";
+        return false;
+      }
+      warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
+                                   "x multisampled buffers; drawing without multisampling");
+    }
+    if (!shaders_.init(error)) return false;
+    immediate_.init(shaders_, counters, w, h);
+    return true;
+  }
 
+  static constexpr double kBufferBudgetMiB = 1024;
+
+  // The draw target (multisampled when samples > 1) and the single-sample resolve target.
+  bool makeTargets(int samples) {
+    const int w = w_, h = h_;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    multisampled_ = samples > 1;
     glGenRenderbuffers(1, &resolveColor_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
@@ -77,13 +107,16 @@ class GLRenderer final : public Renderer {
     if (multisampled_) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, w, h);
     else glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, drawDepth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      error = "the " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer is not complete";
-      return false;
-    }
-    if (!shaders_.init(error)) return false;
-    immediate_.init(shaders_, counters, w, h);
-    return true;
+    bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    return complete && glGetError() == GL_NO_ERROR;
+  }
+
+  void freeTargets() {
+    GLuint fbos[] = {drawFbo_ == resolveFbo_ ? 0u : drawFbo_, resolveFbo_};
+    glDeleteFramebuffers(2, fbos);
+    GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
+    glDeleteRenderbuffers(3, rbs);
+    drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
@@ -91,6 +124,7 @@ class GLRenderer final : public Renderer {
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     glViewport(0, 0, w_, h_);
+    text_.beginFrame();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -144,6 +178,13 @@ class GLRenderer final : public Renderer {
     }
   }
 
+  void drawGlyphs(const GlyphBatch& batch) override {
+    immediate_.flush();  // text goes on top of the shapes drawn before it
+    counters.drawCalls++;
+    counters.triangles += long(batch.vertices.size() / 15);
+    text_.draw(batch);
+  }
+
   bool readPixels(Image& out) override {
     immediate_.flush();
     resolve();
@@ -173,10 +214,18 @@ class GLRenderer final : public Renderer {
       resolve();
       int fw = 0, fh = 0;
       platform_.framebufferSize(fw, fh);
+      // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
+      // mapping shares. Black bars; GL's rows count from the bottom.
+      Viewport v = fitViewport(w_, h_, fw, fh);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      glBlitFramebuffer(0, 0, w_, h_, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT,
-                        (fw == w_ && fh == h_) ? GL_NEAREST : GL_LINEAR);
+      if (v.w != fw || v.h != fh) {
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      const int y0 = fh - (v.y + v.h);
+      glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
+                        (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
       platform_.swap();
       glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     } else {
@@ -261,6 +310,7 @@ class GLRenderer final : public Renderer {
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
   ShaderCache shaders_;
+  GlText text_;  // text() (gl_text.cpp)
   ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
 };
 
