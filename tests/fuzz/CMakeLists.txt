@@ -21,7 +21,7 @@ if(P3D_FUZZ)
       add_executable(${target} ${target}.cpp ${P3D_FUZZ_RUNTIME_SOURCES})
       target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/runtime
                                  ${CMAKE_SOURCE_DIR}/runtime/include)
-      target_link_libraries(${target} PRIVATE glm::glm PNG::PNG)
+      target_link_libraries(${target} PRIVATE glm::glm PNG::PNG Freetype::Freetype)
       target_compile_options(${target} PRIVATE ${P3D_FUZZ_COMPILE})
       target_link_options(${target} PRIVATE ${P3D_FUZZ_LINK})
     endforeach()

@@ -42,14 +42,36 @@ void checkUnit(const V& v, int n, const char* what) {
     if (!unit(v[i])) violation(what, "component " + std::to_string(i) + " = " + std::to_string(v[i]));
 }
 
+// beginShape()/line()/point() geometry: colours in [0,1], weights finite and > 0, positions
+// finite (a NaN vertex is dropped with a message, never drawn).
+void checkImmediate(const p3d::ImmediateGeometry& g) {
+  for (size_t i = 0; i < g.colors.size(); i++)
+    if (!unit(g.colors[i])) violation("shape fill colour", std::to_string(g.colors[i]));
+  for (size_t i = 0; i < g.ambients.size(); i++)
+    if (!unit(g.ambients[i])) violation("shape ambient", std::to_string(g.ambients[i]));
+  for (size_t i = 0; i < g.lineColors.size(); i++)
+    if (!unit(g.lineColors[i])) violation("line colour", std::to_string(g.lineColors[i]));
+  for (size_t i = 0; i < g.pointColors.size(); i++)
+    if (!unit(g.pointColors[i])) violation("point colour", std::to_string(g.pointColors[i]));
+  for (float w : g.lineWeights)
+    if (!std::isfinite(w) || !(w > 0)) violation("line weight", std::to_string(w));
+  for (float w : g.pointWeights)
+    if (!std::isfinite(w) || !(w > 0)) violation("point weight", std::to_string(w));
+  for (float v : g.linePositions)
+    if (!std::isfinite(v)) violation("line position", std::to_string(v));
+  for (float v : g.pointPositions)
+    if (!std::isfinite(v)) violation("point position", std::to_string(v));
+}
+
 // Checks each DrawCall when it is drawn (the mesh references are valid only then).
 class CheckingRenderer : public p3d::Renderer {
  public:
   void beginFrame(bool, glm::vec4) override {}
   void clear(glm::vec4) override {}
   void draw(const p3d::DrawCall& dc) override {
-    if (!dc.mesh) violation("DrawCall without a mesh");
-    if (dc.mesh->vertexCount() <= 0) violation("DrawCall mesh without vertices");
+    if (dc.immediate) checkImmediate(*dc.immediate);
+    else if (!dc.mesh) violation("DrawCall without a mesh");
+    else if (dc.mesh->vertexCount() <= 0) violation("DrawCall mesh without vertices");
     const p3d::Material& m = dc.material;
     checkUnit(m.fill, 4, "material.fill");
     checkUnit(m.stroke, 4, "material.stroke");
@@ -154,7 +176,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t len) {
   freshSketch(w, h);
   int bigSpheres = 0;
   for (int n = 0; n < kMaxCalls && fdp.remaining_bytes() > 0; n++) {
-    switch (fdp.ConsumeIntegralInRange<int>(0, 63)) {
+    // 0..63 are the original operations (the seed corpus was written for them; one byte
+    // each, so they keep their meaning); 64..79 were added with shapes, text and
+    // sphereDetailAuto(). 63 stays the default case.
+    switch (fdp.ConsumeIntegralInRange<int>(0, 79)) {
       case 0: size(a.i(), a.i(), P3D); break;
       case 1: background(a.f()); break;
       case 2: background(a.f(), a.f(), a.f(), a.f()); break;
@@ -226,6 +251,27 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t len) {
         p3d::ctx().endFrame();
         p3d::ctx().beginFrame();
         break;
+      case 64: beginShape(fdp.ConsumeBool() ? a.i() : fdp.ConsumeIntegralInRange<int>(-1, 21)); break;
+      case 65: vertex(a.f(), a.f()); break;
+      case 66: vertex(a.f(), a.f(), a.f()); break;
+      case 67: normal(a.f(), a.f(), a.f()); break;
+      case 68: endShape(); break;
+      case 69: endShape(fdp.ConsumeBool() ? CLOSE : a.i()); break;
+      case 70: line(a.f(), a.f(), a.f(), a.f()); break;
+      case 71: line(a.f(), a.f(), a.f(), a.f(), a.f(), a.f()); break;
+      case 72: if (fdp.ConsumeBool()) point(a.f(), a.f()); else point(a.f(), a.f(), a.f()); break;
+      case 73: strokeWeight(a.f()); break;
+      case 74: {
+        float m[16];
+        for (float& v : m) v = a.f();
+        applyMatrix(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11], m[12], m[13], m[14], m[15]);
+        break;
+      }
+      case 75: if (fdp.ConsumeBool()) pushStyle(); else popStyle(); break;
+      case 76: strokeCap(fdp.ConsumeBool() ? a.i() : fdp.ConsumeIntegralInRange<int>(0, 5)); break;
+      case 77: textSize(a.f()); break;
+      case 78: text(fdp.ConsumeBool() ? std::string("Ag\n1") : std::string(), a.f(), a.f(), a.f()); break;
+      case 79: if (fdp.ConsumeBool()) sphereDetailAuto(); else sphereDetailAuto(a.f()); break;
       default: {  // a lit sphere and box with whatever state the sequence left
         sphere(50);
         box(20);
