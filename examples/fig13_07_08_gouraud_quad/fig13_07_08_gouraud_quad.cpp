@@ -50,11 +50,16 @@ void setNormal(float* nrm, float x, float y, float z) {
     nrm[0] = x / len; nrm[1] = y / len; nrm[2] = z / len;
 }
 
-// The chapter's intensity for a normal, with the light L and the viewer V = (0, 0, 1).
-float intensity(const float* N) {
-    float L[3] = {sin(lightAngle) * 0.35f, -0.2f, 1};
+float L[3];  // toward the light, unit; set once a frame by aimLight()
+
+void aimLight() {
+    L[0] = sin(lightAngle) * 0.35f; L[1] = -0.2f; L[2] = 1;
     float len = sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
     for (int i = 0; i < 3; i++) L[i] /= len;
+}
+
+// The chapter's intensity for a normal, with the light L and the viewer V = (0, 0, 1).
+float intensity(const float* N) {
     float NdotL = N[0] * L[0] + N[1] * L[1] + N[2] * L[2];
     float R[3];  // R = 2 (N.L) N - L, the mirror direction of L
     for (int i = 0; i < 3; i++) R[i] = 2 * NdotL * N[i] - L[i];
@@ -145,9 +150,8 @@ void drawQuad(bool phong) {
     }
 }
 
-void label(const std::string& s, float x, float y) { text(s, x, y); }
-
 void draw() {
+    aimLight();
     background(32);
     noLights();
     float px = width / 4.0f, py = height / 2.0f - 20;
@@ -190,25 +194,25 @@ void draw() {
         float I[4] = {IA, IB, IC, ID};
         for (int i = 0; i < 4; i++) {
             textAlign(CENTER, vy[i] < 0 ? BOTTOM : TOP);
-            label(std::string(names[i]) + "   I_" + names[i] + fmt(" = %.0f", I[i]), vx[i], vy[i] + (vy[i] < 0 ? -8 : 8));
+            text(std::string(names[i]) + "   I_" + names[i] + fmt(" = %.0f", I[i]), vx[i], vy[i] + (vy[i] < 0 ? -8 : 8));
         }
         textAlign(RIGHT, CENTER);
-        label("x_L", s.xL - 10, ys);
+        text("x_L", s.xL - 10, ys);
         textAlign(LEFT, CENTER);
-        label("x_R", s.xR + 10, ys);
+        text("x_R", s.xR + 10, ys);
         textAlign(CENTER, BOTTOM);
-        label("P", xP, ys - 6);
+        text("P", xP, ys - 6);
         // the values at P, under the quad
         textAlign(CENTER, TOP);
         textSize(15);
         if (q == 0) {
-            label(fmt("I_L = %.1f", IL) + fmt("    I_R = %.1f", IR), 0, by + 34);
+            text(fmt("I_L = %.1f", IL) + fmt("    I_R = %.1f", IR), 0, by + 34);
             fill(255, 120, 120);
-            label(fmt("I_P = %.1f   (between I_L and I_R, always)", IPgouraud), 0, by + 56);
+            text(fmt("I_P = %.1f   (between I_L and I_R, always)", IPgouraud), 0, by + 56);
         } else {
-            label("N_P = normalize(lerp(N_L, N_R, t))", 0, by + 34);
+            text("N_P = normalize(lerp(N_L, N_R, t))", 0, by + 34);
             fill(255, 120, 120);
-            label(fmt("I_P = %.1f   (lit with its own normal)", IPphong), 0, by + 56);
+            text(fmt("I_P = %.1f   (lit with its own normal)", IPphong), 0, by + 56);
         }
         popMatrix();
     }

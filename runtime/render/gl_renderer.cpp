@@ -73,7 +73,7 @@ class GLRenderer final : public Renderer {
     }
     if (!shaders_.init(error)) return false;
     immediate_.init(shaders_, counters, w, h);
-    if (fastOn_) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
+    if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
     return true;
   }
 
@@ -158,7 +158,7 @@ class GLRenderer final : public Renderer {
     immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
-    if (fastOn_ && fast_.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
+    if (fast_.enabled() && fast_.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = shaders_.fill(dc);
@@ -317,7 +317,6 @@ class GLRenderer final : public Renderer {
   GlText text_;  // text() (gl_text.cpp)
   ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
   SphereRaycaster fast_{SphereRaycaster::modeFromEnvironment()};
-  bool fastOn_ = SphereRaycaster::modeFromEnvironment() != SphereRaycaster::Mode::Off;
 };
 
 }  // namespace

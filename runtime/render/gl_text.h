@@ -15,12 +15,11 @@ class GlText {
   void draw(const GlyphBatch& batch);  // returns with the GL state as it found it
 
  private:
-  bool init();
+  void init();  // builds the program on the first text() drawn
   void uploadAtlas(const GlyphAtlas& atlas);
 
   GLuint program_ = 0;
   GLint modelview_ = -1, projection_ = -1, color_ = -1, atlasUnit_ = -1;
-  bool failed_ = false;
   GLuint texture_ = 0;
   const GlyphAtlas* atlas_ = nullptr;
   uint64_t atlasVersion_ = 0;

@@ -30,6 +30,7 @@ class SphereRaycaster {
   // True when it drew the call (false: the caller draws the mesh).
   bool draw(const DrawCall& dc, FrameCounters& counters);
   void beginFrame() { drawInFrame_ = 0; }
+  bool enabled() const { return mode_ != Mode::Off; }
   static Mode modeFromEnvironment();  // P3D_FAST: "0" Off, "1" Always, else Auto
 
  private:

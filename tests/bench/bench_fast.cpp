@@ -14,32 +14,15 @@
 #include <string>
 #include <vector>
 
-namespace {
+#include "bench_run.h"
 
-struct Run {
-  double startup = 0, median = 0, p90 = 0;
-};
+namespace {
+using bench::median;
+using bench::Run;
 
 bool runOnce(const std::string& exe, int frames, const char* mouse, const char* fast, Run& r) {
-  std::string cmd = std::string("P3D_FAST=") + fast + " '" + exe + "' --headless --frames " + std::to_string(frames) +
-                    " --mouse " + mouse + " --out /dev/null --stats 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return false;
-  char line[512];
-  bool got = false;
-  while (std::fgets(line, sizeof line, p)) {
-    int n = 0;
-    if (std::sscanf(line, "stats: frames=%d startup_ms=%lf median_ms=%lf p90_ms=%lf", &n, &r.startup, &r.median, &r.p90) == 4)
-      got = true;
-  }
-  return pclose(p) == 0 && got;
+  return bench::runSketch(std::string("P3D_FAST=") + fast + " ", exe, frames, mouse, r);
 }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {

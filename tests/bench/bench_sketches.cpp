@@ -18,40 +18,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_run.h"
+
 namespace {
+using bench::median;
+using bench::Run;
 
-struct Run {
-  double startup = 0, median = 0, p90 = 0;
-  long triangles = 0;
-  std::string renderer;
-};
-
+// P3D_PLAIN=<plain> (or nothing), the mouse at the centre.
 bool runOnce(const std::string& exe, int frames, const char* plain, Run& r) {
-  std::string cmd = std::string(plain ? std::string("P3D_PLAIN=") + plain + " " : "") + "'" + exe + "' --headless --frames " + std::to_string(frames) +
-                    " --mouse 200,150 --out /dev/null --stats --counters 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return false;
-  char line[512];
-  bool gotStats = false;
-  while (std::fgets(line, sizeof line, p)) {
-    int n = 0;
-    if (std::sscanf(line, "stats: frames=%d startup_ms=%lf median_ms=%lf p90_ms=%lf", &n, &r.startup, &r.median, &r.p90) == 4)
-      gotStats = true;
-    char rend[256] = {};
-    long draws = 0;
-    if (std::sscanf(line, "counters: triangles=%ld draw_calls=%ld", &r.triangles, &draws) == 2) {
-      const char* at = std::strstr(line, "renderer=\"");
-      if (at && std::sscanf(at, "renderer=\"%255[^\"]", rend) == 1) r.renderer = rend;
-    }
-  }
-  return pclose(p) == 0 && gotStats;
+  return bench::runSketch(plain ? std::string("P3D_PLAIN=") + plain + " " : "", exe, frames, "200,150", r);
 }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
