@@ -59,6 +59,7 @@ struct GlyphBatch {
 
 struct FrameCounters {
   long triangles = 0, drawCalls = 0;
+  long raycastSpheres = 0;  // spheres the ray caster drew (their triangles: its proxy's)
 };
 
 class Renderer {

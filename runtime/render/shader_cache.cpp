@@ -72,14 +72,15 @@ GLuint compile(GLenum type, const std::string& src, const std::string& what) {
   return sh;
 }
 
-Program link(const std::string& vs, const std::string& fs, const std::string& what, const char* feedback = nullptr) {
+Program link(const std::string& vs, const std::string& fs, const std::string& what,
+             const std::vector<const char*>& feedback = {}) {
   Program p;
   GLuint v = compile(GL_VERTEX_SHADER, vs, what + " (vertex)");
   GLuint f = compile(GL_FRAGMENT_SHADER, fs, what + " (fragment)");
   p.id = glCreateProgram();
   glAttachShader(p.id, v);
   glAttachShader(p.id, f);
-  if (feedback) glTransformFeedbackVaryings(p.id, 1, &feedback, GL_INTERLEAVED_ATTRIBS);
+  if (!feedback.empty()) glTransformFeedbackVaryings(p.id, GLsizei(feedback.size()), feedback.data(), GL_INTERLEAVED_ATTRIBS);
   glLinkProgram(p.id);
   glDeleteShader(v);
   glDeleteShader(f);
@@ -165,7 +166,8 @@ std::string litLibrary(const DrawCall& dc, const char* header) {
          glsl::p3d_lighting_glsl + glsl::shading_models_glsl + shade;
 }
 
-Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what, const char* feedback) {
+Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what,
+                     const std::vector<const char*>& feedback) {
   return link(vs, fs, what, feedback);
 }
 

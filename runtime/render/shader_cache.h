@@ -8,6 +8,7 @@
 #include <glad/gl.h>
 
 #include <string>
+#include <vector>
 #include <unordered_map>
 
 #include "../core/renderer.h"
@@ -35,9 +36,10 @@ std::string lightBlocks(const DrawCall& dc);
 // "#version" header + defines + p3d_lighting + shading_models + p3d_shade with this call's
 // light blocks: everything a shader needs to call shade(P, N) as the mesh path does.
 std::string litLibrary(const DrawCall& dc, const char* header);
-// Compiles and links; `feedback` names a vertex output captured by transform feedback.
+// Compiles and links; `feedback` names the vertex outputs captured by transform feedback
+// (interleaved, in this order).
 Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what,
-                     const char* feedback = nullptr);
+                     const std::vector<const char*>& feedback = {});
 
 class ShaderCache {
  public:

@@ -14,12 +14,16 @@
 //    rounding. The rare 2: a pixel on a facet edge where the extrapolated colour planes are
 //    steep (seen once in the 87 scenes: sphereDetail 15, Blinn). Never more than 2;
 //  * the silhouette: per frame, the samples covered one way and not the other are at most
-//    kSilhouetteSamples. The rasteriser snaps vertices to 1/256 pixel and applies its fill
-//    rule; the ray caster tests each sample's ray against the exact float facet, with the fill
-//    rule for samples exactly on the snapped rim edge: a sample within float noise of the edge
-//    can go either way (0 to 7 seen per frame), nothing else;
+//    kSilhouetteSamples. Both decide coverage with edge functions on vertices snapped to
+//    1/256 pixel and the same fill rule, the rasteriser in fixed point, the ray caster in
+//    float; they part only on facets seen edge-on at the rim, where a float area cannot tell
+//    the sides (0 to 9 samples seen per frame, the 9 at the poles of a sphereDetail(200)
+//    sphere, whose 200 cap triangles lie within half a pixel of the pole);
+//  * in the chapter's sketches (no coverage frames), pixels more than 1 level apart: at most
+//    kSilhouetteSamples (rim pixels where one sample went the other way, or took its colour
+//    from such a sliver: extrapolated to the pixel centre, that colour is ill-conditioned);
 //  * flat shading is not ray-cast: identical pixels;
-//  * the fast path really runs (counters: 2 triangles a sphere) and P3D_FAST=0 turns it off.
+//  * the fast path really runs (counters: raycast_spheres) and P3D_FAST=0 turns it off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,7 +39,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kSilhouetteSamples = 8;
+constexpr int kSilhouetteSamples = 12;
 constexpr int kInteriorOutliers = 2;
 
 fs::path tempDir() {
@@ -164,10 +168,10 @@ TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
       std::string of = run(s.path, "P3D_FAST=1", args + pf.string() + "'");
       std::string om = run(s.path, "P3D_FAST=0", args + pm.string() + "'");
       ASSERT_FALSE(of.empty() || om.empty()) << tag << " did not run";
-      // The fast path is in use (2 triangles a sphere) and P3D_FAST=0 is the mesh path.
-      EXPECT_NE(of.find("counters: triangles=" + std::string(std::string(s.name).rfind("specular", 0) == 0 ? "4" : "2") + " "),
-                std::string::npos) << tag << ": " << of;
-      EXPECT_EQ(om.find("counters: triangles=2 "), std::string::npos) << tag << ": " << om;
+      // The fast path is in use (every sphere ray-cast) and P3D_FAST=0 is the mesh path.
+      const std::string spheres = std::string(s.name).rfind("specular", 0) == 0 ? "2" : "1";
+      EXPECT_NE(of.find(" raycast_spheres=" + spheres + " "), std::string::npos) << tag << ": " << of;
+      EXPECT_NE(om.find(" raycast_spheres=0 "), std::string::npos) << tag << ": " << om;
       p3d::Image f = load(pf), m = load(pm);
       ASSERT_EQ(f.rgba.size(), m.rgba.size());
       // No coverage frames here: compare pixels, and count those more than 1 level apart
