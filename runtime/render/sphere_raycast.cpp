@@ -50,7 +50,7 @@ struct ColourBuffer {
 struct RayProgram {
   Program base;
   GLint ndcToObject = -1, viewportSize = -1, u = -1, v = -1, startRadius = -1, maxSteps = -1, samplePositions = -1,
-        vertexData = -1, facetData = -1, objectPositions = -1;
+        vertexData = -1, facetData = -1, objectPositions = -1, sampleCount = -1;
 };
 
 // Whether `m` is Processing's sphere as core/mesh.cpp builds it, so that the facet table and
@@ -371,6 +371,7 @@ struct SphereRaycaster::Impl {
     p.startRadius = loc("startRadius");
     p.maxSteps = loc("maxSteps");
     p.samplePositions = loc("samplePositions");
+    p.sampleCount = loc("sampleCount");
     p.vertexData = loc("vertexData");
     p.facetData = loc("facetData");
     p.objectPositions = loc("objectPositions");
@@ -527,6 +528,7 @@ bool SphereRaycaster::draw(const DrawCall& dc, FrameCounters& counters) {
     glUniform1f(rp.startRadius, pass == 0 ? rm.startRadius : float(0.5 * (1.0 + rm.inscribed)));
     glUniform1i(rp.maxSteps, 2 * (rm.u + rm.v) + 8);
     glUniform2fv(rp.samplePositions, s.samples, s.samplePos);
+    glUniform1i(rp.sampleCount, s.samples);
     glUniform1i(rp.vertexData, 0);
     glUniform1i(rp.facetData, 1);
     glUniform1i(rp.objectPositions, 2);

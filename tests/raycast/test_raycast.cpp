@@ -124,13 +124,16 @@ bool Raycast::ok_ = true;
 
 TEST_F(Raycast, ScenesMatchTheMeshPath) {
   ASSERT_TRUE(ok_) << "raycast_scenes did not run";
-  int compared = 0;
+  int compared = 0, worstSamples = 0, worstLevels = 0, outliers = 0;
   for (int c = 0; c < raycast::kConfigCount; c++) {
     const raycast::Config k = raycast::config(c);
     p3d::Image covF = load(frame("fast", 2 * c + 1)), covM = load(frame("mesh", 2 * c + 1));
     p3d::Image f = load(frame("fast", 2 * c + 2)), m = load(frame("mesh", 2 * c + 2));
     ASSERT_EQ(f.rgba.size(), m.rgba.size());
     Diff d = compare(covF, covM, f, m);
+    worstSamples = std::max(worstSamples, int(d.sampleMismatch));
+    worstLevels = std::max(worstLevels, d.worstInterior);
+    outliers += d.over1;
     EXPECT_LE(d.worstInterior, 2) << raycast::describe(k) << ": interior pixel (" << d.worstX << "," << d.worstY
                                   << ") differs by " << d.worstInterior << " levels";
     EXPECT_LE(d.over1, kInteriorOutliers) << raycast::describe(k) << ": " << d.over1
@@ -143,6 +146,9 @@ TEST_F(Raycast, ScenesMatchTheMeshPath) {
     compared++;
   }
   EXPECT_EQ(compared, raycast::kConfigCount);
+  std::printf("raycast: %d scenes; worst frame: %d silhouette samples covered one way only; worst interior pixel %d "
+              "levels; %d interior pixels over 1 level in all\n",
+              compared, worstSamples, worstLevels, outliers);
 }
 
 struct Sketch {
@@ -160,6 +166,7 @@ TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
                              {P3D_SINGLE_SAMPLE_DIR "/shininess", "shininess-1x"},
                              {P3D_SINGLE_SAMPLE_DIR "/emissive", "emissive-1x"}};
   const char* mice[] = {"0,0", "100,75", "200,150", "333,250", "399,299"};
+  int worstFar = 0;
   for (const Sketch& s : sketches)
     for (const char* mouse : mice) {
       std::string tag = std::string(s.name) + "-" + mouse;
@@ -184,7 +191,10 @@ TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
         far += e > 1;
       }
       EXPECT_LE(far, kSilhouetteSamples) << tag << ": " << far << " pixels differ by more than 1 level";
+      worstFar = std::max(worstFar, far);
     }
+  std::printf("raycast: chapter sketches, 8 builds x 5 mouse positions; worst frame: %d pixels more than 1 level apart\n",
+              worstFar);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ uniform float startRadius;   // where the first guess meets the ray: the exact v
                              // other, midway between it and 1 (nearest the facets)
 uniform int maxSteps;
 uniform vec2 samplePositions[SAMPLES];  // within the pixel, as glGetMultisamplefv reports them
+uniform int sampleCount;                // SAMPLES, as a uniform (see main)
 #ifdef RAYCAST_PHONG
 uniform mat4 modelview;
 uniform mat3 normalMatrix;
@@ -166,6 +167,14 @@ vec3 interpolate(Vert a, Vert b, Vert c, vec3 ca, vec3 cb, vec3 cc, ivec3 v, vec
 #define COLOUR(v) vec3(0.0)
 #endif
 
+// The window depth of facet t's plane at q.
+float facetDepth(Facet t, vec2 q) {
+  vec3 l = edges(t.a.u, t.b.u, t.c.u, q);
+  float area = l.x + l.y + l.z;
+  l = abs(area) > 0.0 ? l / area : vec3(1.0 / 3.0);
+  return dot(l, vec3(t.a.z, t.b.z, t.c.z));
+}
+
 vec3 facetColour(Facet t, vec2 q, out float depth) {
   return interpolate(t.a, t.b, t.c, COLOUR(t.v.x), COLOUR(t.v.y), COLOUR(t.v.z), t.v, q, depth);
 }
@@ -272,29 +281,29 @@ void main() {
   float depth;
 #ifdef RAYCAST_EXACT
   if (!isFront(t)) t = facetAt(guessFacet(-ray));  // a guess past the rim: where the sphere faces the ray
+  // The centre's facet (its plane gives the depth), then each sample walks on from it. The
+  // samples' loop has a trip count the compiler cannot unroll: the walk is compiled twice,
+  // not five times (llvmpipe's JIT at start-up: 840 -> ~640 ms for `shininess` without
+  // Mesa's shader cache). The rasteriser covered every sample (the proxy is larger than the
+  // outline), so the walk also decides which the mesh covers.
   bool covered;
   t = locate(t, centre, covered);
-  colour = facetColour(t, centre, depth);
-#if SAMPLES > 1
-  // Each sample walks on from the centre's facet; the rasteriser covered them all (the
-  // proxy is larger than the outline), so the walk also decides which the mesh covers.
   int mask = 0;
   vec3 sum = vec3(0.0);
-  float n = 0.0, d;
+  float n = 0.0;
   vec2 pixel = floor(centre);
-  for (int s = 0; s < SAMPLES; s++) {
+  for (int s = 0; s < sampleCount; s++) {
     Facet g = locate(t, pixel + samplePositions[s], covered);
     if (!covered) continue;
     mask |= 1 << s;
+    float d;
     sum += facetColour(g, centre, d);
     n += 1.0;
   }
   if (mask == 0) discard;
   colour = sum / n;
+  depth = facetDepth(t, centre);
   gl_SampleMask[0] = mask;
-#else
-  if (!covered) discard;
-#endif
 #else
   // The centre's facet t and its three neighbours: the centre and each sample take the one
   // they are in (or the neighbour across the edge they lie most beyond). Neighbour k is
