@@ -197,4 +197,14 @@ TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
               worstFar);
 }
 
+// The frames are written under one temporary directory per process; removed at the end.
+class RemoveTempDir : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(tempDir(), ec);
+  }
+};
+const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
+
 }  // namespace
