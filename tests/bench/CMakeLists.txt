@@ -5,3 +5,10 @@ add_custom_target(bench COMMAND bench_sketches DEPENDS bench_sketches ${P3D_CHAP
 # The ray caster against the mesh path (README "Speed"): bench_fast.
 add_executable(bench_fast bench_fast.cpp)
 add_dependencies(bench_fast ${P3D_CHAPTER_SKETCHES} bench_floor)
+# What the headless platform costs by itself (README "Speed"): bench_platform (OSMesa's
+# header only; the library is opened at run time, as the runtime opens it).
+if(OSMESA_FOUND)
+  add_executable(bench_platform bench_platform.cpp)
+  target_include_directories(bench_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(bench_platform PRIVATE glad ${CMAKE_DL_LIBS})
+endif()
