@@ -139,12 +139,7 @@ const Mesh& sphereMesh(int ures, int vres) {
   e.lastUse = ++clock;
   if (!e.mesh) {
     e.mesh = std::make_unique<Mesh>(buildSphereMesh(d.u, d.v));
-    if (cache.size() > kMeshCacheSize) {
-      auto oldest = cache.begin();
-      for (auto it = cache.begin(); it != cache.end(); ++it)
-        if (it->second.lastUse < oldest->second.lastUse) oldest = it;
-      cache.erase(oldest);
-    }
+    if (cache.size() > kMeshCacheSize) cache.erase(leastRecentlyUsed(cache, [](const Entry& x) { return x.lastUse; }));
   }
   return *e.mesh;
 }
@@ -185,12 +180,7 @@ const Mesh& flatMesh(const Mesh& smooth) {
   e.first = ++clock;
   if (!e.second) {
     e.second = std::make_unique<Mesh>(buildFlatMesh(smooth));
-    if (cache.size() > kMeshCacheSize) {
-      auto oldest = cache.begin();
-      for (auto it = cache.begin(); it != cache.end(); ++it)
-        if (it->second.first < oldest->second.first) oldest = it;
-      cache.erase(oldest);
-    }
+    if (cache.size() > kMeshCacheSize) cache.erase(leastRecentlyUsed(cache, [](const auto& x) { return x.first; }));
   }
   return *e.second;
 }

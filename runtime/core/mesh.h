@@ -38,6 +38,16 @@ SphereDetail clampSphereDetail(int ures, int vres);
 // ones are dropped beyond this (a 200x200 sphere is about 3 MB on each side).
 constexpr size_t kMeshCacheSize = 8;
 
+// The entry of a cache map (non-empty) with the smallest lastUse(entry): the one to drop.
+// Shared by the CPU mesh caches here and the GPU ones in the renderer and the ray caster.
+template <class Map, class LastUse>
+typename Map::iterator leastRecentlyUsed(Map& cache, LastUse lastUse) {
+  auto oldest = cache.begin();
+  for (auto it = cache.begin(); it != cache.end(); ++it)
+    if (lastUse(it->second) < lastUse(oldest->second)) oldest = it;
+  return oldest;
+}
+
 // The unit sphere for a (clamped) detail, cached: built once per detail and kept while it is
 // among the kMeshCacheSize most recently used. The reference is valid until the next call.
 const Mesh& sphereMesh(int ures, int vres);

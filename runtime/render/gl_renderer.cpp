@@ -261,9 +261,7 @@ class GLRenderer final : public Renderer {
       return it->second;
     }
     if (meshes_.size() >= kMeshCacheSize) {
-      auto oldest = meshes_.begin();
-      for (auto i = meshes_.begin(); i != meshes_.end(); ++i)
-        if (i->second.lastUse < oldest->second.lastUse) oldest = i;
+      auto oldest = leastRecentlyUsed(meshes_, [](const GpuMesh& g) { return g.lastUse; });
       release(oldest->second);
       meshes_.erase(oldest);
     }

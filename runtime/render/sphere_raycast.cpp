@@ -226,8 +226,11 @@ struct SphereRaycaster::Impl {
   };
   std::vector<ProxyBuffers> proxies;
   SphereProxy proxy;
-  std::unordered_map<std::string, Program> lighting;  // the vertex pass (transform feedback)
-  std::unordered_map<std::string, GLint> viewportLocation;
+  struct VertexPass {
+    Program program;
+    GLint viewport = -1;  // rayViewport
+  };
+  std::unordered_map<std::string, VertexPass> lighting;  // the vertex pass (transform feedback)
   std::unordered_map<std::string, RayProgram> casters;
 
   ~Impl() {
@@ -250,9 +253,7 @@ struct SphereRaycaster::Impl {
       return it->second;
     }
     if (meshes.size() >= kMeshCacheSize) {
-      auto oldest = meshes.begin();
-      for (auto i = meshes.begin(); i != meshes.end(); ++i)
-        if (i->second.lastUse < oldest->second.lastUse) oldest = i;
+      auto oldest = leastRecentlyUsed(meshes, [](const RayMesh& r) { return r.lastUse; });
       release(oldest->second);
       meshes.erase(oldest);
     }
@@ -322,7 +323,7 @@ struct SphereRaycaster::Impl {
 
   // The per-vertex pass: the mesh path's own vertex shader (lit for Gouraud, unlit
   // otherwise), its colour and clip position captured for the ray caster.
-  const Program& vertexProgram(const DrawCall& dc) {
+  const VertexPass& vertexProgram(const DrawCall& dc) {
     const bool gouraud = dc.lights.enabled && dc.material.shadingMethod == ShadingMethod::Gouraud;
     std::string key = gouraud ? variantKey(dc) : "unlit";
     auto it = lighting.find(key);
@@ -342,8 +343,9 @@ struct SphereRaycaster::Impl {
                      "                   gl_Position.z * iw * 0.5 + 0.5, iw);\n"
                      "}\n";
     std::string fs = std::string("#version 330 core\n") + glsl::p3d_color_frag;
-    Program p = buildProgram(vs, fs, "'" + key + "' (ray caster's vertex pass)", {"vertColor", "rayWindow"});
-    viewportLocation[key] = glGetUniformLocation(p.id, "rayViewport");
+    VertexPass p;
+    p.program = buildProgram(vs, fs, "'" + key + "' (ray caster's vertex pass)", {"vertColor", "rayWindow"});
+    p.viewport = glGetUniformLocation(p.program.id, "rayViewport");
     return lighting.emplace(key, p).first->second;
   }
 
@@ -445,11 +447,10 @@ bool SphereRaycaster::draw(const DrawCall& dc, FrameCounters& counters) {
   if (drawInFrame_ >= kMaxColourBuffers) return false;  // bounded memory: the mesh draws the rest
   // Every vertex through the mesh path's own vertex shader; its colour and clip position kept.
   ColourBuffer& cb = s.colourBuffer(drawInFrame_++, size_t(rm.vertices) * 32);
-  const Program& vp = s.vertexProgram(dc);
-  glUseProgram(vp.id);
-  vp.setCommon(dc);
-  glUniform2f(s.viewportLocation[dc.lights.enabled && m.shadingMethod == ShadingMethod::Gouraud ? variantKey(dc) : "unlit"],
-              float(s.w), float(s.h));
+  const Impl::VertexPass& vp = s.vertexProgram(dc);
+  glUseProgram(vp.program.id);
+  vp.program.setCommon(dc);
+  glUniform2f(vp.viewport, float(s.w), float(s.h));
   glBindVertexArray(rm.vao);
   glEnable(GL_RASTERIZER_DISCARD);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, cb.buffer);

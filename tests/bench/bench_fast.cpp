@@ -29,14 +29,9 @@ bool runOnce(const std::string& exe, int frames, const char* mouse, const char* 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 5, frames = 60;
-  std::vector<std::string> sketches;
-  for (int i = 1; i < argc; i++) {
-    std::string a = argv[i];
-    if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--frames" && i + 1 < argc) frames = std::max(2, std::atoi(argv[++i]));
-    else sketches.push_back(a);
-  }
+  const bench::Args args = bench::parseArgs(argc, argv);
+  const int runs = args.runs, frames = args.frames;
+  std::vector<std::string> sketches = args.names;
   if (sketches.empty()) sketches = {"ambient", "specular", "shininess", "emissive"};
   std::string dir = argv[0];
   dir = dir.substr(0, dir.find_last_of('/') + 1);

@@ -3,6 +3,7 @@
 #pragma once
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -35,6 +36,22 @@ inline bool runSketch(const std::string& env, const std::string& exe, int frames
     }
   }
   return pclose(p) == 0 && gotStats;
+}
+
+// The benches' command line: [--runs N] [--frames N] [NAME...].
+struct Args {
+  int runs = 5, frames = 60;
+  std::vector<std::string> names;
+};
+inline Args parseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; i++) {
+    std::string s = argv[i];
+    if (s == "--runs" && i + 1 < argc) a.runs = std::max(1, std::atoi(argv[++i]));
+    else if (s == "--frames" && i + 1 < argc) a.frames = std::max(2, std::atoi(argv[++i]));
+    else a.names.push_back(s);
+  }
+  return a;
 }
 
 inline double median(std::vector<double> v) {
