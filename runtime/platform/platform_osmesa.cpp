@@ -34,9 +34,12 @@ class OSMesaPlatform final : public Platform {
   }
   std::string name() const override { return "headless (OSMesa)"; }
   bool open(int w, int h, const std::string&, std::string& error) override {
+    // Nothing is drawn into OSMesa's own framebuffer (the renderer draws into framebuffer
+    // objects of its own), so it is 1x1 and has no depth or stencil: allocating and
+    // faulting in a w x h one would only cost start-up time.
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS, 24,
-                           OSMESA_STENCIL_BITS, 8,
+                           OSMESA_DEPTH_BITS, 0,
+                           OSMESA_STENCIL_BITS, 0,
                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
                            OSMESA_CONTEXT_MINOR_VERSION, 3,
@@ -48,8 +51,8 @@ class OSMesaPlatform final : public Platform {
     }
     w_ = w;
     h_ = h;
-    buffer_.assign(size_t(w) * h * 4, 0);
-    if (!makeCurrent_(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w, h)) {
+    buffer_.assign(4, 0);
+    if (!makeCurrent_(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       error = "OSMesa could not make the context current";
       return false;
     }

@@ -172,21 +172,20 @@ void ImmediateDrawer::drawNow(const DrawCall& dc) {
   const ImmediateGeometry& g = *dc.immediate;
   if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) drawFill(dc);
   if (g.segmentCount() > 0 || g.pointCount() > 0) {
-    const Program& lp = shaders_->stroke();
-    const Program& pp = shaders_->point();
-    for (const Program* p : {&lp, &pp}) {
-      glUseProgram(p->id);
-      p->setLine(dc);  // modelview, projection, the displacement toward the eye
-      glUniform2f(p->viewport, float(width_), float(height_));
-    }
+    auto use = [&](const Program& p) {
+      glUseProgram(p.id);
+      p.setLine(dc);  // modelview, projection, the displacement toward the eye
+      glUniform2f(p.viewport, float(width_), float(height_));
+    };
     // PGraphicsOpenGL.flush's order: fills, points, lines.
     if (g.pointCount() > 0) {
-      glUseProgram(pp.id);
+      const Program& pp = shaders_->point();
+      use(pp);
       glUniform1i(pp.roundPoints, g.roundPoints ? 1 : 0);
       drawPoints(dc);
     }
     if (g.segmentCount() > 0) {
-      glUseProgram(lp.id);
+      use(shaders_->stroke());
       drawLines(dc);
     }
   }

@@ -171,11 +171,26 @@ Program buildProgram(const std::string& vs, const std::string& fs, const std::st
   return link(vs, fs, what, feedback);
 }
 
-bool ShaderCache::init(std::string&) {
-  line_ = link(std::string(kHeader) + glsl::p3d_line_vert, std::string(kHeader) + glsl::p3d_line_frag, "line");
-  stroke_ = link(std::string(kHeader) + glsl::p3d_stroke_vert, std::string(kHeader) + glsl::p3d_vcolor_frag, "stroke");
-  point_ = link(std::string(kHeader) + glsl::p3d_point_vert, std::string(kHeader) + glsl::p3d_point_frag, "point");
-  return true;
+bool ShaderCache::init(std::string&) { return true; }
+
+// Built on first use: each program costs about 8 ms of start-up (GLSL front end and link,
+// even with Mesa's shader cache warm), and a sketch with noStroke() never needs these.
+const Program& ShaderCache::line() {
+  if (!lineBuilt_) line_ = link(std::string(kHeader) + glsl::p3d_line_vert, std::string(kHeader) + glsl::p3d_line_frag, "line");
+  lineBuilt_ = true;
+  return line_;
+}
+const Program& ShaderCache::stroke() {
+  if (!strokeBuilt_)
+    stroke_ = link(std::string(kHeader) + glsl::p3d_stroke_vert, std::string(kHeader) + glsl::p3d_vcolor_frag, "stroke");
+  strokeBuilt_ = true;
+  return stroke_;
+}
+const Program& ShaderCache::point() {
+  if (!pointBuilt_)
+    point_ = link(std::string(kHeader) + glsl::p3d_point_vert, std::string(kHeader) + glsl::p3d_point_frag, "point");
+  pointBuilt_ = true;
+  return point_;
 }
 
 const Program& ShaderCache::fill(const DrawCall& dc) {
@@ -186,16 +201,16 @@ const Program& ShaderCache::fill(const DrawCall& dc) {
   const std::string colors = std::string("#define VERTEX_COLORS ") + (dc.immediate ? "1" : "0") + "\n";
   if (!dc.lights.enabled) {
     vs = std::string(kHeader) + colors + glsl::p3d_unlit_vert;
-    fs = std::string(kHeader) + glsl::p3d_color_frag;
+    fs = std::string(kHeader) + clampColour() + glsl::p3d_color_frag;
   } else {
     const Material& m = dc.material;
     std::string lib = litLibrary(dc, kHeader);
     if (m.shadingMethod == ShadingMethod::Phong) {  // light every pixel
       vs = std::string(kHeader) + colors + glsl::p3d_phong_vert;
-      fs = lib + glsl::p3d_phong_frag;
+      fs = lib + clampColour() + glsl::p3d_phong_frag;
     } else {  // light vertices (Gouraud) or polygons (flat)
       vs = lib + glsl::p3d_light_vert;
-      fs = std::string(kHeader) + glsl::p3d_color_frag;
+      fs = std::string(kHeader) + clampColour() + glsl::p3d_color_frag;
     }
   }
   Program p = link(vs, fs, "'" + key + "'");

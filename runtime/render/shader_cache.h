@@ -44,14 +44,20 @@ Program buildProgram(const std::string& vs, const std::string& fs, const std::st
 class ShaderCache {
  public:
   bool init(std::string& error);
+  // Float colour buffers: the fill shaders clamp their output as an 8-bit buffer would.
+  void setFloatTargets(bool on) { floatTargets_ = on; }
   const Program& fill(const DrawCall& dc);
-  const Program& line() const { return line_; }
-  const Program& stroke() const { return stroke_; }  // line(), outlines: per-end colour, weight
-  const Program& point() const { return point_; }    // point()
+  // Compiled on first use (see shader_cache.cpp).
+  const Program& line();    // a shape's outline (stroke())
+  const Program& stroke();  // line(), outlines: per-end colour, weight
+  const Program& point();   // point()
 
  private:
   std::unordered_map<std::string, Program> fill_;
   Program line_, stroke_, point_;
+  bool lineBuilt_ = false, strokeBuilt_ = false, pointBuilt_ = false;
+  bool floatTargets_ = false;
+  const char* clampColour() const { return floatTargets_ ? "#define CLAMP_COLOUR 1\n" : ""; }
 };
 
 }  // namespace p3d
