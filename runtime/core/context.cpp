@@ -50,11 +50,20 @@ void Context::endFrame() {
 bool Context::save(const std::string& pattern, std::string& error) {
   Image img;
   openIfNeeded();  // reading back needs no frame in progress
+  const std::string path = insertFrame(pattern, ::frameCount);
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pfm") == 0) {  // floats (tests)
+    FloatImage f;
+    if (!renderer->readPixelsFloat(f)) {
+      error = "cannot read the frame back as floats";
+      return false;
+    }
+    return writePfm(path, f, error);
+  }
   if (!renderer->readPixels(img)) {
     error = "cannot read the frame back";
     return false;
   }
-  return writePng(insertFrame(pattern, ::frameCount), img, error);
+  return writePng(path, img, error);
 }
 
 void Context::reset() {

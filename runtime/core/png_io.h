@@ -1,4 +1,6 @@
-// png_io.h - PNG files through libpng. Writes are atomic: a PNG is never left half written.
+// png_io.h - PNG files through libpng, and PFM (float) files for the tests that compare
+// colours before they are rounded to 8 bits. Writes are atomic: a file is never left half
+// written.
 #pragma once
 #include <string>
 
@@ -11,5 +13,8 @@ namespace p3d {
 bool writePng(const std::string& path, const Image& img, std::string& error);
 // Reads any 8-bit PNG as RGBA (tests, tools).
 bool readPng(const std::string& path, Image& img, std::string& error);
+// Portable float map (colour, little-endian), rows top to bottom in memory.
+bool writePfm(const std::string& path, const FloatImage& img, std::string& error);
+bool readPfm(const std::string& path, FloatImage& img, std::string& error);
 
 }  // namespace p3d

@@ -39,6 +39,13 @@ struct Image {
   std::vector<uint8_t> rgba;
 };
 
+// RGB as floats (1.0 = level 255), rows top to bottom: the picture before 8-bit rounding,
+// where the colour buffers are float (P3D_FLOAT_TARGETS=1, for tests).
+struct FloatImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
 // text(): one 8-bit coverage texture holding every rasterised glyph (core/text_layout.cpp).
 // `version` changes whenever its texels change, so a renderer knows when to upload it.
 struct GlyphAtlas {
@@ -74,6 +81,11 @@ class Renderer {
   virtual void drawGlyphs(const GlyphBatch& batch) = 0;
   // The picture so far, resolved from multisampling.
   virtual bool readPixels(Image& out) = 0;
+  // The same as floats (exact only with float colour buffers); false where unsupported.
+  virtual bool readPixelsFloat(FloatImage& out) {
+    (void)out;
+    return false;
+  }
   // End of a frame: resolve, then show it (window) or finish the GPU work (headless).
   virtual void endFrame() = 0;
   virtual int samples() const = 0;

@@ -88,7 +88,9 @@ options:
   --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)
   --out FILE.png     save the last frame; with #### in the name ('dir/f-####.png'),
                      save every frame, #### replaced by frameCount
-                     (headless default: <sketch>.png in the current directory)
+                     (headless default: <sketch>.png in the current directory);
+                     a name ending in .pfm saves floats (with P3D_FLOAT_TARGETS=1:
+                     the colours before 8-bit rounding, for tests)
   --events FILE      replay input, one event per line ('#' starts a comment):
                        F mouse X Y | F press [LEFT|RIGHT|CENTER] | F release [...]
                        F key C | F keydown C | F keyup C | F save PATH

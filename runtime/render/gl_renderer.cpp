@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
@@ -55,7 +56,12 @@ class GLRenderer final : public Renderer {
     // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
     // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
     const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
-    double mib = double(w) * h * (8.0 * samples + 4) / (1 << 20);
+    // P3D_FLOAT_TARGETS=1 (for tests): float colour buffers, so that read-backs (--out x.pfm)
+    // show colours before they are rounded to 8 bits.
+    const char* floats = std::getenv("P3D_FLOAT_TARGETS");
+    colourFormat_ = floats && std::strcmp(floats, "1") == 0 ? GL_RGBA32F : GL_RGBA8;
+    const double colourBytes = colourFormat_ == GL_RGBA32F ? 16.0 : 4.0;
+    double mib = double(w) * h * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
     if (samples > 1 && mib > kBufferBudgetMiB) {
       warnOnce("size:samples", call + ": " + "multisampling would need at least " +
                                    std::to_string(long(mib)) + " MB of buffers; drawing without it (as noSmooth())");
@@ -71,6 +77,7 @@ class GLRenderer final : public Renderer {
       warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
                                    "x multisampled buffers; drawing without multisampling");
     }
+    shaders_.setFloatTargets(colourFormat_ == GL_RGBA32F);
     if (!shaders_.init(error)) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
@@ -87,7 +94,7 @@ class GLRenderer final : public Renderer {
     multisampled_ = samples > 1;
     glGenRenderbuffers(1, &resolveColor_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glRenderbufferStorage(GL_RENDERBUFFER, colourFormat_, w, h);
     glGenFramebuffers(1, &resolveFbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor_);
@@ -95,7 +102,7 @@ class GLRenderer final : public Renderer {
     if (multisampled_) {
       glGenRenderbuffers(1, &drawColor_);
       glBindRenderbuffer(GL_RENDERBUFFER, drawColor_);
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, colourFormat_, w, h);
       glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
       glGenFramebuffers(1, &drawFbo_);
       glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -212,6 +219,23 @@ class GLRenderer final : public Renderer {
     return glGetError() == GL_NO_ERROR;
   }
 
+  bool readPixelsFloat(FloatImage& out) override {
+    immediate_.flush();
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    out.width = w_;
+    out.height = h_;
+    std::vector<float> rows(size_t(w_) * h_ * 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w_, h_, GL_RGB, GL_FLOAT, rows.data());
+    out.rgb.resize(rows.size());
+    const size_t row = size_t(w_) * 3;
+    for (int y = 0; y < h_; y++)  // GL rows are bottom-up; images are top-down
+      std::memcpy(&out.rgb[size_t(y) * row], &rows[size_t(h_ - 1 - y) * row], row * sizeof(float));
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    return glGetError() == GL_NO_ERROR;
+  }
+
   void endFrame() override {
     immediate_.flush();
     if (platform_.isWindow()) {
@@ -308,6 +332,7 @@ class GLRenderer final : public Renderer {
   int w_ = 0, h_ = 0;
   GLint samples_ = 1;
   bool multisampled_ = false;
+  GLenum colourFormat_ = GL_RGBA8;
   GLuint drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;

@@ -27,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -149,6 +150,91 @@ TEST_F(Raycast, ScenesMatchTheMeshPath) {
   std::printf("raycast: %d scenes; worst frame: %d silhouette samples covered one way only; worst interior pixel %d "
               "levels; %d interior pixels over 1 level in all\n",
               compared, worstSamples, worstLevels, outliers);
+}
+
+// The same scenes with float colour buffers (P3D_FLOAT_TARGETS=1, read back as PFM): the
+// colours before they are rounded to 8 bits, so "within half a level" is measured as the
+// issue states it rather than through rounding. The fill shaders clamp each sample as an
+// 8-bit buffer would (the ray caster clamps each sample too). What holds (measured over the
+// 87 scenes, README "Speed"): 99.5 % of the 1.8 million interior pixels within a hundredth
+// of a level, all but 77 within half a level, none beyond 1.7. The 77 sit on the facet
+// corners inside highlights (seven scenes; 39 in the worst frame): a sample within a pixel
+// of a corner may lie in a facet that is not the centre's facet nor one across its edges,
+// and the cheap variant then takes the neighbour across the edge it lies most beyond, whose
+// colour plane differs there where the highlight bends sharply over a facet. Requiring the
+// exact variant for every sharp highlight removes all but 5 (worst 0.9 levels) and makes
+// `shininess` 1.6 to 1.7 times slower (README). Bounds: 48 a frame, 99.99 % in all, 2 levels.
+constexpr int kFloatOverHalf = 48;
+
+p3d::FloatImage loadFloat(const fs::path& path) {
+  p3d::FloatImage img;
+  std::string err;
+  EXPECT_TRUE(p3d::readPfm(path.string(), img, err)) << path << ": " << err;
+  return img;
+}
+
+int samplesAt(const p3d::FloatImage& cov, int x, int y) {
+  if (x < 0 || y < 0 || x >= cov.width || y >= cov.height) return 0;
+  return int(std::lround(cov.rgb[(size_t(y) * size_t(cov.width) + size_t(x)) * 3] * 4.0f));
+}
+
+TEST(RaycastFloat, InteriorWithinHalfALevelBeforeRounding) {
+  const int frames = 2 * raycast::kConfigCount;
+  for (const char* way : {"ffast", "fmesh"}) {
+    std::string env = std::string("P3D_FLOAT_TARGETS=1 ") + (std::string(way) == "ffast" ? "P3D_FAST=1" : "P3D_FAST=0");
+    std::string out = run(P3D_RAYCAST_SCENES, env, "--frames " + std::to_string(frames) + " --out '" +
+                                                       (tempDir() / (std::string(way) + "-####.pfm")).string() + "'");
+    ASSERT_FALSE(out.empty()) << "raycast_scenes did not run with float targets";
+  }
+  auto frame = [](const char* way, int n) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s-%04d.pfm", way, n);
+    return tempDir() / name;
+  };
+  long interior = 0, within001 = 0, within01 = 0, withinHalf = 0, overHalf = 0;
+  double worst = 0;
+  int worstFrame = 0;
+  for (int c = 0; c < raycast::kConfigCount; c++) {
+    const raycast::Config k = raycast::config(c);
+    p3d::FloatImage covF = loadFloat(frame("ffast", 2 * c + 1)), covM = loadFloat(frame("fmesh", 2 * c + 1));
+    p3d::FloatImage f = loadFloat(frame("ffast", 2 * c + 2)), m = loadFloat(frame("fmesh", 2 * c + 2));
+    ASSERT_EQ(f.rgb.size(), m.rgb.size());
+    ASSERT_EQ(f.rgb.size(), covF.rgb.size());
+    int frameOver = 0;
+    double frameWorst = 0;
+    for (int y = 0; y < f.height; y++)
+      for (int x = 0; x < f.width; x++) {
+        bool in = true;
+        for (int dy = -1; dy <= 1; dy++)
+          for (int dx = -1; dx <= 1; dx++)
+            in = in && samplesAt(covF, x + dx, y + dy) == 4 && samplesAt(covM, x + dx, y + dy) == 4;
+        if (!in) continue;
+        const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 3;
+        double e = 0;
+        for (int ch = 0; ch < 3; ch++)
+          e = std::max(e, 255.0 * std::fabs(double(std::clamp(f.rgb[i + size_t(ch)], 0.0f, 1.0f)) -
+                                            double(std::clamp(m.rgb[i + size_t(ch)], 0.0f, 1.0f))));
+        interior++;
+        within001 += e <= 0.01;
+        within01 += e <= 0.1;
+        withinHalf += e <= 0.5;
+        frameOver += e > 0.5;
+        frameWorst = std::max(frameWorst, e);
+      }
+    EXPECT_LE(frameWorst, 2.0) << raycast::describe(k) << ": an interior pixel differs by " << frameWorst << " levels";
+    EXPECT_LE(frameOver, kFloatOverHalf) << raycast::describe(k) << ": " << frameOver
+                                         << " interior pixels differ by more than half a level";
+    overHalf += frameOver;
+    if (frameWorst > worst) worst = frameWorst, worstFrame = c;
+  }
+  ASSERT_GT(interior, 0);
+  // Nearly all of them: the approximation is a few pixels at facet corners, not a drift.
+  EXPECT_GE(double(withinHalf) / double(interior), 0.9999);
+  std::printf("raycast (float targets): %ld interior pixels in %d scenes: %.3f %% within 0.01 level, %.3f %% within "
+              "0.1, %.4f %% within 0.5; %ld beyond half a level, worst %.2f levels (%s)\n",
+              interior, raycast::kConfigCount, 100.0 * double(within001) / double(interior),
+              100.0 * double(within01) / double(interior), 100.0 * double(withinHalf) / double(interior), overHalf,
+              worst, raycast::describe(raycast::config(worstFrame)).c_str());
 }
 
 struct Sketch {

@@ -20,4 +20,9 @@ void main() {
   vec3 N = len > 1e-6 ? ecNormalRaw / len : toEye;
   if (!gl_FrontFacing) N = -N;  // two-sided, as P3D
   fragColor = vec4(shade(ecPosition, N), kd.a);
+#if defined(CLAMP_COLOUR)
+  // Float colour buffers (P3D_FLOAT_TARGETS=1, tests): clamped as an 8-bit buffer clamps
+  // each sample when it is written.
+  fragColor = clamp(fragColor, 0.0, 1.0);
+#endif
 }
