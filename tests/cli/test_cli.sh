@@ -163,5 +163,25 @@ wait
 check "--out onto a FIFO: written through it, still a FIFO" '[ $rc -eq 0 ] && [ -p out.fifo ] && [ "$(od -An -c -N4 fifo-copy.png | tr -d " ")" = "211PNG" ]'
 check "--out /dev/null leaves /dev/null a device" '"$bin/emissive" --headless --frames 1 --out /dev/null 2>/dev/null && [ -c /dev/null ]'
 
+# The program cache (runtime/render/program_cache.h): a first run saves the linked programs, a
+# second loads them and draws the same picture; damaged files are replaced, not trusted; off
+# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling.
+P3D_PROGRAM_CACHE=0 "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-none.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-first.png 2>/dev/null; rc1=$?
+nfiles=$(ls "$tmp/pc"/*.bin 2>/dev/null | wc -l)
+P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-second.png 2>/dev/null; rc2=$?
+check "program cache: a first run saves its programs ($nfiles files)" '[ $rc1 -eq 0 ] && [ "$nfiles" -ge 2 ]'
+check "program cache: the run that loads them draws the same picture" '[ $rc2 -eq 0 ] && cmp -s pc-none.png pc-first.png && cmp -s pc-none.png pc-second.png'
+for f in "$tmp/pc"/*.bin; do head -c 100 "$f" > "$f.cut"; mv "$f.cut" "$f"; done           # truncated
+f1=$(ls "$tmp/pc"/*.bin | head -n 1); printf 'P3DPROG1 garbage garbage garbage' > "$f1"        # lying header
+P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-damaged.png 2>/dev/null; rc=$?
+big=$(find "$tmp/pc" -name '*.bin' -size +1k | wc -l)
+check "program cache: damaged files are recompiled and rewritten, same picture" '[ $rc -eq 0 ] && cmp -s pc-none.png pc-damaged.png && [ "$big" -eq "$nfiles" ]'
+P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off "$bin/specular" --headless --frames 1 --out pc-off.png 2>/dev/null
+check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" ]'
+: > not-a-dir
+err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
+check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
+
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]

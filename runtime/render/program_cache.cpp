@@ -1,0 +1,136 @@
+// program_cache.cpp - see program_cache.h.
+#include "program_cache.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+namespace p3d {
+
+namespace {
+
+// FNV-1a, 64 bits, from a given basis: two bases give two independent hashes, one names the
+// file and the other is stored in it (a file found under the name must also carry the second).
+uint64_t fnv1a(const std::string& s, uint64_t basis) {
+  uint64_t h = basis;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+constexpr uint64_t kNameBasis = 14695981039346656037ull, kCheckBasis = 0x9e3779b97f4a7c15ull;
+
+// File layout: magic, the check hash, the binary format, the binary's length, the binary.
+constexpr char kMagic[8] = {'P', '3', 'D', 'P', 'R', 'O', 'G', '1'};
+struct Header {
+  char magic[8];
+  uint64_t check;
+  uint32_t format, length;
+};
+
+const char* glString(GLenum name) {
+  const char* s = reinterpret_cast<const char*>(glGetString(name));
+  return s ? s : "";
+}
+
+}  // namespace
+
+void ProgramCache::init() {
+  enabled_ = false;
+  const char* off = std::getenv("P3D_PROGRAM_CACHE");
+  if (off && std::strcmp(off, "0") == 0) return;
+  if (!GLAD_GL_ARB_get_program_binary) return;
+  GLint formats = 0;
+  glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
+  if (formats <= 0) return;
+  std::filesystem::path dir;
+  if (const char* d = std::getenv("P3D_CACHE_DIR"); d && *d) {
+    dir = d;
+  } else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
+    dir = std::filesystem::path(x) / "p3d";
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    dir = std::filesystem::path(home) / ".cache" / "p3d";
+  } else {
+    return;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || ::access(dir.c_str(), W_OK) != 0) return;  // read-only home: just compile
+  dir_ = dir.string();
+  gl_ = std::string(glString(GL_VENDOR)) + "\n" + glString(GL_RENDERER) + "\n" + glString(GL_VERSION) + "\n" +
+        glString(GL_SHADING_LANGUAGE_VERSION) + "\n";
+  enabled_ = true;
+}
+
+std::string ProgramCache::key(const std::string& vs, const std::string& fs, const std::string& feedback) const {
+  std::string k = gl_;
+  for (const std::string* part : {&vs, &fs, &feedback}) {
+    k += std::to_string(part->size()) + ":";  // lengths first: no two splits read the same
+    k += *part;
+  }
+  return k;
+}
+
+std::string ProgramCache::path(uint64_t hash) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.bin", static_cast<unsigned long long>(hash));
+  return (std::filesystem::path(dir_) / name).string();
+}
+
+GLuint ProgramCache::load(const std::string& key) const {
+  if (!enabled_) return 0;
+  FILE* f = std::fopen(path(fnv1a(key, kNameBasis)).c_str(), "rb");
+  if (!f) return 0;
+  Header h{};
+  std::vector<char> data;
+  bool ok = std::fread(&h, sizeof h, 1, f) == 1 && std::memcmp(h.magic, kMagic, sizeof kMagic) == 0 &&
+            h.check == fnv1a(key, kCheckBasis) && h.length > 0 && h.length < (64u << 20);
+  if (ok) {
+    data.resize(h.length);
+    ok = std::fread(data.data(), 1, data.size(), f) == data.size() && std::fgetc(f) == EOF;
+  }
+  std::fclose(f);
+  if (!ok) return 0;
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  GLuint p = glCreateProgram();
+  glProgramBinary(p, h.format, data.data(), GLsizei(data.size()));
+  GLint linked = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &linked);
+  if (!linked || glGetError() != GL_NO_ERROR) {  // another driver build: compile instead
+    glDeleteProgram(p);
+    return 0;
+  }
+  return p;
+}
+
+void ProgramCache::store(const std::string& key, GLuint program) const {
+  if (!enabled_) return;
+  GLint length = 0;
+  glGetProgramiv(program, GL_PROGRAM_BINARY_LENGTH, &length);
+  if (length <= 0) return;
+  std::vector<char> data(size_t(length), 0);
+  GLenum format = 0;
+  GLsizei written = 0;
+  glGetProgramBinary(program, length, &written, &format, data.data());
+  if (glGetError() != GL_NO_ERROR || written <= 0) return;
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  h.check = fnv1a(key, kCheckBasis);
+  h.format = format;
+  h.length = uint32_t(written);
+  // Under a temporary name, then renamed: a reader (another sketch starting) never sees half.
+  const std::string final = path(fnv1a(key, kNameBasis)), tmp = final + ".tmp" + std::to_string(getpid());
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return;
+  bool ok = std::fwrite(&h, sizeof h, 1, f) == 1 && std::fwrite(data.data(), 1, size_t(written), f) == size_t(written);
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok || std::rename(tmp.c_str(), final.c_str()) != 0) std::remove(tmp.c_str());
+}
+
+}  // namespace p3d

@@ -1,0 +1,41 @@
+// program_cache.h - linked GL programs kept on disk between runs (GL_ARB_get_program_binary).
+//
+// Compiling and linking one program costs llvmpipe about 25 ms even with Mesa's own shader
+// cache warm (the GLSL front end still runs, and a process's first compile sets up its
+// built-in functions), and a chapter sketch's start-up is mostly that and OSMesa itself. A
+// program loaded from its binary skips all of it: `ambient` starts in about 113 ms instead
+// of 137 (README "Speed").
+//
+// One file per program in $P3D_CACHE_DIR, else $XDG_CACHE_HOME/p3d, else ~/.cache/p3d, named
+// by a hash of the GL's vendor, renderer and version strings and of the program's sources, so
+// another Mesa or another shader gets another file. Files are written atomically; one that
+// does not load (another driver build, a damaged file) is replaced by a fresh link.
+// P3D_PROGRAM_CACHE=0 turns the cache off.
+#pragma once
+#include <glad/gl.h>
+
+#include <cstdint>
+#include <string>
+
+namespace p3d {
+
+class ProgramCache {
+ public:
+  // With the context current: finds the directory and whether the GL can save programs.
+  void init();
+  bool enabled() const { return enabled_; }
+  // The identity of a program: its sources and transform-feedback outputs.
+  std::string key(const std::string& vs, const std::string& fs, const std::string& feedback) const;
+  // A linked program from its file, or 0 (none, or it does not load here).
+  GLuint load(const std::string& key) const;
+  // Saves a linked program (linked with GL_PROGRAM_BINARY_RETRIEVABLE_HINT set).
+  void store(const std::string& key, GLuint program) const;
+  const std::string& directory() const { return dir_; }
+
+ private:
+  std::string path(uint64_t hash) const;
+  bool enabled_ = false;
+  std::string dir_, gl_;  // gl_: vendor, renderer and version strings
+};
+
+}  // namespace p3d
