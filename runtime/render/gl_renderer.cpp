@@ -197,43 +197,17 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixels(Image& out) override {
-    immediate_.flush();
-    resolve();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-    // GL rows are bottom-up; images are top-down.
-    const size_t row = size_t(w_) * 4;
-    std::vector<uint8_t> tmp(row);
-    for (int y = 0; y < h_ / 2; y++) {
-      uint8_t* a = &out.rgba[size_t(y) * row];
-      uint8_t* b = &out.rgba[size_t(h_ - 1 - y) * row];
-      std::memcpy(tmp.data(), a, row);
-      std::memcpy(a, b, row);
-      std::memcpy(b, tmp.data(), row);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    return glGetError() == GL_NO_ERROR;
+    return readResolved(GL_RGBA, GL_UNSIGNED_BYTE, 4, out.rgba.data());
   }
 
   bool readPixelsFloat(FloatImage& out) override {
-    immediate_.flush();
-    resolve();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     out.width = w_;
     out.height = h_;
-    std::vector<float> rows(size_t(w_) * h_ * 3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w_, h_, GL_RGB, GL_FLOAT, rows.data());
-    out.rgb.resize(rows.size());
-    const size_t row = size_t(w_) * 3;
-    for (int y = 0; y < h_; y++)  // GL rows are bottom-up; images are top-down
-      std::memcpy(&out.rgb[size_t(y) * row], &rows[size_t(h_ - 1 - y) * row], row * sizeof(float));
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    return glGetError() == GL_NO_ERROR;
+    out.rgb.resize(size_t(w_) * h_ * 3);
+    return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
   }
 
   void endFrame() override {
@@ -268,6 +242,21 @@ class GLRenderer final : public Renderer {
   }
 
  private:
+  // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
+  bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
+    immediate_.flush();
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    const size_t row = size_t(w_) * pixelBytes;
+    std::vector<uint8_t> rows(row * size_t(h_));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w_, h_, format, type, rows.data());
+    for (int y = 0; y < h_; y++)  // GL rows are bottom-up; images are top-down
+      std::memcpy(dst + size_t(y) * row, &rows[size_t(h_ - 1 - y) * row], row);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    return glGetError() == GL_NO_ERROR;
+  }
+
   void resolve() {
     if (!multisampled_) return;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
