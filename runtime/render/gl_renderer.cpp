@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
@@ -55,7 +56,12 @@ class GLRenderer final : public Renderer {
     // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
     // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
     const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
-    double mib = double(w) * h * (8.0 * samples + 4) / (1 << 20);
+    // P3D_FLOAT_TARGETS=1 (for tests): float colour buffers, so that read-backs (--out x.pfm)
+    // show colours before they are rounded to 8 bits.
+    const char* floats = std::getenv("P3D_FLOAT_TARGETS");
+    colourFormat_ = floats && std::strcmp(floats, "1") == 0 ? GL_RGBA32F : GL_RGBA8;
+    const double colourBytes = colourFormat_ == GL_RGBA32F ? 16.0 : 4.0;
+    double mib = double(w) * h * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
     if (samples > 1 && mib > kBufferBudgetMiB) {
       warnOnce("size:samples", call + ": " + "multisampling would need at least " +
                                    std::to_string(long(mib)) + " MB of buffers; drawing without it (as noSmooth())");
@@ -71,6 +77,7 @@ class GLRenderer final : public Renderer {
       warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
                                    "x multisampled buffers; drawing without multisampling");
     }
+    shaders_.setFloatTargets(colourFormat_ == GL_RGBA32F);
     if (!shaders_.init(error)) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
@@ -87,7 +94,7 @@ class GLRenderer final : public Renderer {
     multisampled_ = samples > 1;
     glGenRenderbuffers(1, &resolveColor_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glRenderbufferStorage(GL_RENDERBUFFER, colourFormat_, w, h);
     glGenFramebuffers(1, &resolveFbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor_);
@@ -95,7 +102,7 @@ class GLRenderer final : public Renderer {
     if (multisampled_) {
       glGenRenderbuffers(1, &drawColor_);
       glBindRenderbuffer(GL_RENDERBUFFER, drawColor_);
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, colourFormat_, w, h);
       glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples_);
       glGenFramebuffers(1, &drawFbo_);
       glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -190,26 +197,17 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixels(Image& out) override {
-    immediate_.flush();
-    resolve();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-    // GL rows are bottom-up; images are top-down.
-    const size_t row = size_t(w_) * 4;
-    std::vector<uint8_t> tmp(row);
-    for (int y = 0; y < h_ / 2; y++) {
-      uint8_t* a = &out.rgba[size_t(y) * row];
-      uint8_t* b = &out.rgba[size_t(h_ - 1 - y) * row];
-      std::memcpy(tmp.data(), a, row);
-      std::memcpy(a, b, row);
-      std::memcpy(b, tmp.data(), row);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    return glGetError() == GL_NO_ERROR;
+    return readResolved(GL_RGBA, GL_UNSIGNED_BYTE, 4, out.rgba.data());
+  }
+
+  bool readPixelsFloat(FloatImage& out) override {
+    out.width = w_;
+    out.height = h_;
+    out.rgb.resize(size_t(w_) * h_ * 3);
+    return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
   }
 
   void endFrame() override {
@@ -244,6 +242,21 @@ class GLRenderer final : public Renderer {
   }
 
  private:
+  // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
+  bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
+    immediate_.flush();
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    const size_t row = size_t(w_) * pixelBytes;
+    std::vector<uint8_t> rows(row * size_t(h_));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w_, h_, format, type, rows.data());
+    for (int y = 0; y < h_; y++)  // GL rows are bottom-up; images are top-down
+      std::memcpy(dst + size_t(y) * row, &rows[size_t(h_ - 1 - y) * row], row);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    return glGetError() == GL_NO_ERROR;
+  }
+
   void resolve() {
     if (!multisampled_) return;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
@@ -308,6 +321,7 @@ class GLRenderer final : public Renderer {
   int w_ = 0, h_ = 0;
   GLint samples_ = 1;
   bool multisampled_ = false;
+  GLenum colourFormat_ = GL_RGBA8;
   GLuint drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
