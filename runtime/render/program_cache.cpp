@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,6 +39,20 @@ const char* glString(GLenum name) {
   return s ? s : "";
 }
 
+// Keeps the directory bounded: past kMaxFiles programs (about 10 kB each), the least recently
+// written go. Sketches use a handful of variants, but every change of lights or material
+// combination is another, and nothing else would ever remove them.
+constexpr size_t kMaxFiles = 1000;
+void trim(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::vector<std::pair<std::filesystem::file_time_type, std::filesystem::path>> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bin") files.emplace_back(e.last_write_time(ec), e.path());
+  if (files.size() <= kMaxFiles) return;
+  std::sort(files.begin(), files.end());
+  for (size_t i = 0; i + kMaxFiles < files.size(); i++) std::filesystem::remove(files[i].second, ec);
+}
+
 }  // namespace
 
 void ProgramCache::init() {
@@ -62,6 +77,7 @@ void ProgramCache::init() {
   std::filesystem::create_directories(dir, ec);
   if (ec || ::access(dir.c_str(), W_OK) != 0) return;  // read-only home: just compile
   dir_ = dir.string();
+  trim(dir);
   gl_ = std::string(glString(GL_VENDOR)) + "\n" + glString(GL_RENDERER) + "\n" + glString(GL_VERSION) + "\n" +
         glString(GL_SHADING_LANGUAGE_VERSION) + "\n";
   enabled_ = true;

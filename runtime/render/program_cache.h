@@ -10,7 +10,7 @@
 // by a hash of the GL's vendor, renderer and version strings and of the program's sources, so
 // another Mesa or another shader gets another file. Files are written atomically; one that
 // does not load (another driver build, a damaged file) is replaced by a fresh link.
-// P3D_PROGRAM_CACHE=0 turns the cache off.
+// At most 1000 files are kept (the oldest go). P3D_PROGRAM_CACHE=0 turns the cache off.
 #pragma once
 #include <glad/gl.h>
 

@@ -183,5 +183,11 @@ check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" 
 err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
 check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
 
+mkdir -p "$tmp/pc-full"
+(cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
+P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
+left=$(ls "$tmp/pc-full"/old*.bin | wc -l); own=$(ls "$tmp/pc-full"/*.bin | grep -vc '/old')
+check "program cache: kept to 1000 files, the oldest removed ($left old, $own new)" '[ $rc -eq 0 ] && [ "$left" -eq 1000 ] && [ -e "$tmp/pc-full/old1005.bin" ] && [ "$own" -ge 2 ]'
+
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]
