@@ -78,7 +78,7 @@ class GLRenderer final : public Renderer {
                                    "x multisampled buffers; drawing without multisampling");
     }
     shaders_.setFloatTargets(colourFormat_ == GL_RGBA32F);
-    if (!shaders_.init(error)) return false;
+    if (!shaders_.init(error, platform_.name())) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
     return true;

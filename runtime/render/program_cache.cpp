@@ -55,7 +55,7 @@ void trim(const std::filesystem::path& dir) {
 
 }  // namespace
 
-void ProgramCache::init() {
+void ProgramCache::init(const std::string& context) {
   enabled_ = false;
   const char* off = std::getenv("P3D_PROGRAM_CACHE");
   if (off && std::strcmp(off, "0") == 0) return;
@@ -78,7 +78,7 @@ void ProgramCache::init() {
   if (ec || ::access(dir.c_str(), W_OK) != 0) return;  // read-only home: just compile
   dir_ = dir.string();
   trim(dir);
-  gl_ = std::string(glString(GL_VENDOR)) + "\n" + glString(GL_RENDERER) + "\n" + glString(GL_VERSION) + "\n" +
+  gl_ = context + "\n" + glString(GL_VENDOR) + "\n" + glString(GL_RENDERER) + "\n" + glString(GL_VERSION) + "\n" +
         glString(GL_SHADING_LANGUAGE_VERSION) + "\n";
   enabled_ = true;
 }

@@ -7,10 +7,10 @@
 // of 137 (README "Speed").
 //
 // One file per program in $P3D_CACHE_DIR, else $XDG_CACHE_HOME/p3d, else ~/.cache/p3d, named
-// by a hash of the GL's vendor, renderer and version strings and of the program's sources, so
-// another Mesa or another shader gets another file. Files are written atomically; one that
-// does not load (another driver build, a damaged file) is replaced by a fresh link.
-// At most 1000 files are kept (the oldest go). P3D_PROGRAM_CACHE=0 turns the cache off.
+// by a hash of the backend, the GL's vendor, renderer and version strings and the program's
+// sources, so another backend, Mesa or shader gets another file. Files are written
+// atomically; one that does not load (another driver build, a damaged file) is replaced by a
+// fresh link. At most 1000 files are kept (the oldest go). P3D_PROGRAM_CACHE=0 turns it off.
 #pragma once
 #include <glad/gl.h>
 
@@ -22,7 +22,9 @@ namespace p3d {
 class ProgramCache {
  public:
   // With the context current: finds the directory and whether the GL can save programs.
-  void init();
+  // `context` names the backend: the window's GL (the system's libGL) and OSMesa are different
+  // builds of llvmpipe that report the same strings but refuse each other's binaries.
+  void init(const std::string& context);
   bool enabled() const { return enabled_; }
   // The identity of a program: its sources and transform-feedback outputs.
   std::string key(const std::string& vs, const std::string& fs, const std::string& feedback) const;

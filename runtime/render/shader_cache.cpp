@@ -186,8 +186,8 @@ Program buildProgram(const std::string& vs, const std::string& fs, const std::st
   return link(vs, fs, what, feedback);
 }
 
-bool ShaderCache::init(std::string&) {
-  gPrograms.init();
+bool ShaderCache::init(std::string&, const std::string& context) {
+  gPrograms.init(context);
   return true;
 }
 

@@ -43,7 +43,8 @@ Program buildProgram(const std::string& vs, const std::string& fs, const std::st
 
 class ShaderCache {
  public:
-  bool init(std::string& error);
+  // `context`: which backend's GL this is (the program cache keeps their programs apart).
+  bool init(std::string& error, const std::string& context = "");
   // Float colour buffers: the fill shaders clamp their output as an 8-bit buffer would.
   void setFloatTargets(bool on) { floatTargets_ = on; }
   const Program& fill(const DrawCall& dc);

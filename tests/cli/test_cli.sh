@@ -183,6 +183,15 @@ check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" 
 err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
 check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
 
+# Two backends (different builds of llvmpipe that refuse each other's binaries) keep their own
+# files: alternating them rewrites nothing.
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
+before=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}')
+sleep 0.05
+env "$egl_env" P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
+after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}' | grep -F -x -f <(echo "$before") | sort)
+check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
 mkdir -p "$tmp/pc-full"
 (cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
 P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
