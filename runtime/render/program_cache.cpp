@@ -56,7 +56,7 @@ void trim(const std::filesystem::path& dir) {
 }  // namespace
 
 void ProgramCache::init(const std::string& context) {
-  enabled_ = false;
+  enabled_ = trimmed_ = false;
   const char* off = std::getenv("P3D_PROGRAM_CACHE");
   if (off && std::strcmp(off, "0") == 0) return;
   if (!GLAD_GL_ARB_get_program_binary) return;
@@ -77,7 +77,6 @@ void ProgramCache::init(const std::string& context) {
   std::filesystem::create_directories(dir, ec);
   if (ec || ::access(dir.c_str(), W_OK) != 0) return;  // read-only home: just compile
   dir_ = dir.string();
-  trim(dir);
   gl_ = context + "\n" + glString(GL_VENDOR) + "\n" + glString(GL_RENDERER) + "\n" + glString(GL_VERSION) + "\n" +
         glString(GL_SHADING_LANGUAGE_VERSION) + "\n";
   enabled_ = true;
@@ -125,7 +124,7 @@ GLuint ProgramCache::load(const std::string& key) const {
   return p;
 }
 
-void ProgramCache::store(const std::string& key, GLuint program) const {
+void ProgramCache::store(const std::string& key, GLuint program) {
   if (!enabled_) return;
   GLint length = 0;
   glGetProgramiv(program, GL_PROGRAM_BINARY_LENGTH, &length);
@@ -141,6 +140,8 @@ void ProgramCache::store(const std::string& key, GLuint program) const {
   h.format = format;
   h.length = uint32_t(written);
   // Under a temporary name, then renamed: a reader (another sketch starting) never sees half.
+  if (!trimmed_) trim(dir_);  // once a run, and only in one that writes (not at every start)
+  trimmed_ = true;
   const std::string final = path(fnv1a(key, kNameBasis)), tmp = final + ".tmp" + std::to_string(getpid());
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) return;

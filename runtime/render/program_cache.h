@@ -30,13 +30,14 @@ class ProgramCache {
   std::string key(const std::string& vs, const std::string& fs, const std::string& feedback) const;
   // A linked program from its file, or 0 (none, or it does not load here).
   GLuint load(const std::string& key) const;
-  // Saves a linked program (linked with GL_PROGRAM_BINARY_RETRIEVABLE_HINT set).
-  void store(const std::string& key, GLuint program) const;
+  // Saves a linked program (linked with GL_PROGRAM_BINARY_RETRIEVABLE_HINT set); the first
+  // save of a run first trims the directory to its limit.
+  void store(const std::string& key, GLuint program);
   const std::string& directory() const { return dir_; }
 
  private:
   std::string path(uint64_t hash) const;
-  bool enabled_ = false;
+  bool enabled_ = false, trimmed_ = false;
   std::string dir_, gl_;  // gl_: vendor, renderer and version strings
 };
 

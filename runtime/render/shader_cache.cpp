@@ -192,24 +192,17 @@ bool ShaderCache::init(std::string&, const std::string& context) {
 }
 
 // Built on first use: each program costs about 8 ms of start-up (GLSL front end and link,
-// even with Mesa's shader cache warm), and a sketch with noStroke() never needs these.
-const Program& ShaderCache::line() {
-  if (!lineBuilt_) line_ = link(std::string(kHeader) + glsl::p3d_line_vert, std::string(kHeader) + glsl::p3d_line_frag, "line");
-  lineBuilt_ = true;
-  return line_;
+// even with Mesa's shader cache warm), and a sketch with noStroke() never needs these. A
+// built program has an id (link() exits when one does not link).
+const Program& ShaderCache::onFirstUse(Program& p, const char* vs, const char* fs, const char* what) {
+  if (!p.id) p = link(std::string(kHeader) + vs, std::string(kHeader) + fs, what);
+  return p;
 }
+const Program& ShaderCache::line() { return onFirstUse(line_, glsl::p3d_line_vert, glsl::p3d_line_frag, "line"); }
 const Program& ShaderCache::stroke() {
-  if (!strokeBuilt_)
-    stroke_ = link(std::string(kHeader) + glsl::p3d_stroke_vert, std::string(kHeader) + glsl::p3d_vcolor_frag, "stroke");
-  strokeBuilt_ = true;
-  return stroke_;
+  return onFirstUse(stroke_, glsl::p3d_stroke_vert, glsl::p3d_vcolor_frag, "stroke");
 }
-const Program& ShaderCache::point() {
-  if (!pointBuilt_)
-    point_ = link(std::string(kHeader) + glsl::p3d_point_vert, std::string(kHeader) + glsl::p3d_point_frag, "point");
-  pointBuilt_ = true;
-  return point_;
-}
+const Program& ShaderCache::point() { return onFirstUse(point_, glsl::p3d_point_vert, glsl::p3d_point_frag, "point"); }
 
 const Program& ShaderCache::fill(const DrawCall& dc) {
   std::string key = variantKey(dc);

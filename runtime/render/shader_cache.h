@@ -56,7 +56,7 @@ class ShaderCache {
  private:
   std::unordered_map<std::string, Program> fill_;
   Program line_, stroke_, point_;
-  bool lineBuilt_ = false, strokeBuilt_ = false, pointBuilt_ = false;
+  const Program& onFirstUse(Program& p, const char* vs, const char* fs, const char* what);
   bool floatTargets_ = false;
   const char* clampColour() const { return floatTargets_ ? "#define CLAMP_COLOUR 1\n" : ""; }
 };

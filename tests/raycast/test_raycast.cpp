@@ -80,6 +80,41 @@ int samplesAt(const p3d::Image& cov, int x, int y) {
   return (cov.rgba[(size_t(y) * size_t(cov.width) + size_t(x)) * 4] * 4 + 127) / 255;
 }
 
+p3d::FloatImage loadFloat(const fs::path& path) {
+  p3d::FloatImage img;
+  std::string err;
+  EXPECT_TRUE(p3d::readPfm(path.string(), img, err)) << path << ": " << err;
+  return img;
+}
+
+int samplesAt(const p3d::FloatImage& cov, int x, int y) {
+  if (x < 0 || y < 0 || x >= cov.width || y >= cov.height) return 0;
+  return int(std::lround(cov.rgb[(size_t(y) * size_t(cov.width) + size_t(x)) * 3] * 4.0f));
+}
+
+// Inside the silhouette both ways: the pixel and its eight neighbours fully covered in both
+// coverage frames (8-bit or float; samplesAt reads either).
+template <class Img>
+bool insideBoth(const Img& a, const Img& b, int x, int y) {
+  for (int dy = -1; dy <= 1; dy++)
+    for (int dx = -1; dx <= 1; dx++)
+      if (samplesAt(a, x + dx, y + dy) != 4 || samplesAt(b, x + dx, y + dy) != 4) return false;
+  return true;
+}
+
+// raycast_scenes' frames, one way ("fast", "mesh", ...), as files named way-NNNN.ext.
+bool renderScenes(const char* way, const std::string& env, const char* ext) {
+  const int frames = 2 * raycast::kConfigCount;
+  return !run(P3D_RAYCAST_SCENES, env, "--frames " + std::to_string(frames) + " --out '" +
+                                           (tempDir() / (std::string(way) + "-####." + ext)).string() + "'")
+              .empty();
+}
+fs::path sceneFrame(const char* way, int n, const char* ext) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s-%04d.%s", way, n, ext);
+  return tempDir() / name;
+}
+
 // Coverage frames give each pixel's covered samples (value * 4 / 255). Shaded frames are
 // compared inside the silhouette: where the pixel and its eight neighbours are fully covered
 // both ways (a rim pixel is judged by its coverage: the two programs of one path round the
@@ -90,11 +125,7 @@ Diff compare(const p3d::Image& covFast, const p3d::Image& covMesh, const p3d::Im
     for (int x = 0; x < fast.width; x++) {
       size_t i = (size_t(y) * size_t(fast.width) + size_t(x)) * 4;
       d.sampleMismatch += std::abs(samplesAt(covFast, x, y) - samplesAt(covMesh, x, y));
-      bool interior = true;
-      for (int dy = -1; dy <= 1; dy++)
-        for (int dx = -1; dx <= 1; dx++)
-          interior = interior && samplesAt(covFast, x + dx, y + dy) == 4 && samplesAt(covMesh, x + dx, y + dy) == 4;
-      if (!interior) continue;
+      if (!insideBoth(covFast, covMesh, x, y)) continue;
       int pixelWorst = 0;
       for (int c = 0; c < 3; c++) pixelWorst = std::max(pixelWorst, std::abs(int(fast.rgba[i + size_t(c)]) - int(mesh.rgba[i + size_t(c)])));
       if (pixelWorst > d.worstInterior) d.worstInterior = pixelWorst, d.worstX = x, d.worstY = y;
@@ -106,19 +137,9 @@ Diff compare(const p3d::Image& covFast, const p3d::Image& covMesh, const p3d::Im
 class Raycast : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const int frames = 2 * raycast::kConfigCount;
-    for (const char* way : {"fast", "mesh"}) {
-      std::string env = std::string(way) == "fast" ? "P3D_FAST=1" : "P3D_FAST=0";
-      std::string out = run(P3D_RAYCAST_SCENES, env, "--frames " + std::to_string(frames) + " --out '" +
-                                                         (tempDir() / (std::string(way) + "-####.png")).string() + "'");
-      ok_ = ok_ && !out.empty();
-    }
+    ok_ = renderScenes("fast", "P3D_FAST=1", "png") && renderScenes("mesh", "P3D_FAST=0", "png");
   }
-  static fs::path frame(const char* way, int n) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%s-%04d.png", way, n);
-    return tempDir() / name;
-  }
+  static fs::path frame(const char* way, int n) { return sceneFrame(way, n, "png"); }
   static bool ok_;
 };
 bool Raycast::ok_ = true;
@@ -166,31 +187,11 @@ TEST_F(Raycast, ScenesMatchTheMeshPath) {
 // `shininess` 1.6 to 1.7 times slower (README). Bounds: 48 a frame, 99.99 % in all, 2 levels.
 constexpr int kFloatOverHalf = 48;
 
-p3d::FloatImage loadFloat(const fs::path& path) {
-  p3d::FloatImage img;
-  std::string err;
-  EXPECT_TRUE(p3d::readPfm(path.string(), img, err)) << path << ": " << err;
-  return img;
-}
-
-int samplesAt(const p3d::FloatImage& cov, int x, int y) {
-  if (x < 0 || y < 0 || x >= cov.width || y >= cov.height) return 0;
-  return int(std::lround(cov.rgb[(size_t(y) * size_t(cov.width) + size_t(x)) * 3] * 4.0f));
-}
-
 TEST(RaycastFloat, InteriorWithinHalfALevelBeforeRounding) {
-  const int frames = 2 * raycast::kConfigCount;
-  for (const char* way : {"ffast", "fmesh"}) {
-    std::string env = std::string("P3D_FLOAT_TARGETS=1 ") + (std::string(way) == "ffast" ? "P3D_FAST=1" : "P3D_FAST=0");
-    std::string out = run(P3D_RAYCAST_SCENES, env, "--frames " + std::to_string(frames) + " --out '" +
-                                                       (tempDir() / (std::string(way) + "-####.pfm")).string() + "'");
-    ASSERT_FALSE(out.empty()) << "raycast_scenes did not run with float targets";
-  }
-  auto frame = [](const char* way, int n) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%s-%04d.pfm", way, n);
-    return tempDir() / name;
-  };
+  ASSERT_TRUE(renderScenes("ffast", "P3D_FLOAT_TARGETS=1 P3D_FAST=1", "pfm") &&
+              renderScenes("fmesh", "P3D_FLOAT_TARGETS=1 P3D_FAST=0", "pfm"))
+      << "raycast_scenes did not run with float targets";
+  auto frame = [](const char* way, int n) { return sceneFrame(way, n, "pfm"); };
   long interior = 0, within001 = 0, within01 = 0, withinHalf = 0, overHalf = 0;
   double worst = 0;
   int worstFrame = 0;
@@ -204,11 +205,7 @@ TEST(RaycastFloat, InteriorWithinHalfALevelBeforeRounding) {
     double frameWorst = 0;
     for (int y = 0; y < f.height; y++)
       for (int x = 0; x < f.width; x++) {
-        bool in = true;
-        for (int dy = -1; dy <= 1; dy++)
-          for (int dx = -1; dx <= 1; dx++)
-            in = in && samplesAt(covF, x + dx, y + dy) == 4 && samplesAt(covM, x + dx, y + dy) == 4;
-        if (!in) continue;
+        if (!insideBoth(covF, covM, x, y)) continue;
         const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 3;
         double e = 0;
         for (int ch = 0; ch < 3; ch++)
