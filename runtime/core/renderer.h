@@ -67,6 +67,7 @@ struct GlyphBatch {
 struct FrameCounters {
   long triangles = 0, drawCalls = 0;
   long raycastSpheres = 0;  // spheres the ray caster drew (their triangles: its proxy's)
+  long cpuSpheres = 0;      // spheres rasterised on the CPU (render/cpu_raster.h; no GL triangles)
 };
 
 class Renderer {

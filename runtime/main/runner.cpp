@@ -291,8 +291,9 @@ int main(int argc, char** argv) {
     std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
                 startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
   if (opt.counters && c.renderer)
-    std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
-                lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, platform->name().c_str(),
+    std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
+                lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
+                platform->name().c_str(),
                 c.renderer->description().c_str());
   std::fflush(stdout);
   recorder.close();

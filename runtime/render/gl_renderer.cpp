@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "cpu_raster.h"
 #include "gl_immediate.h"
 #include "gl_text.h"
 #include "../platform/window_map.h"
@@ -81,6 +82,15 @@ class GLRenderer final : public Renderer {
     if (!shaders_.init(error, platform_.name())) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
+    // Frames of spheres on the CPU (cpu_raster.h): headless only (a window shows GL's
+    // buffer), with the ray caster's vertex pass; P3D_FAST=0 never, =1 never (the ray caster
+    // alone, for its tests), =cpu wherever they apply (tests), unset where they are faster.
+    const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
+    cpuFrames_ = platform_.isWindow() || samples_ > 4 || mode == SphereRaycaster::Mode::Off ||
+                         mode == SphereRaycaster::Mode::Always
+                     ? CpuFrames::Off
+                     : (mode == SphereRaycaster::Mode::VertexPassOnly ? CpuFrames::Always : CpuFrames::Auto);
+    if (cpuFrames_ != CpuFrames::Off) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
     return true;
   }
 
@@ -129,6 +139,20 @@ class GLRenderer final : public Renderer {
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
+    if (cpuFrames_ != CpuFrames::Off) {  // recorded: drawn on the CPU while the frame allows
+      cpuPending_ = true;
+      cpuCleared_ = false;
+      beginColour_ = color;
+      recorded_.clear();
+      rects_.clear();
+      cpuTriangles_ = 0;
+      if (clearColor) clear(color);
+      return;
+    }
+    beginGlFrame(clearColor, color);
+  }
+
+  void beginGlFrame(bool clearColor, glm::vec4 color) {
     // PGraphicsOpenGL.setGLSettings: depth test LEQUAL, BLEND, front faces clockwise on screen
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -148,16 +172,31 @@ class GLRenderer final : public Renderer {
       clear(color);
     } else {
       glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      if (pictureOnCpu_) uploadCpuPicture();  // the last frame was drawn on the CPU
     }
+    pictureOnCpu_ = false;
   }
 
   void clear(glm::vec4 c) override {
+    if (cpuPending_) {
+      cpuCleared_ = true;
+      clearColour_ = c;
+      recorded_.clear();
+      rects_.clear();
+      cpuTriangles_ = 0;
+      cpu_.clear(c);
+      return;
+    }
     immediate_.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void draw(const DrawCall& dc) override {
+    if (cpuPending_) {
+      if (cpuCleared_ && drawOnCpu(dc)) return;
+      switchToGl();
+    }
     if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
       immediate_.add(dc);
       return;
@@ -190,6 +229,7 @@ class GLRenderer final : public Renderer {
   }
 
   void drawGlyphs(const GlyphBatch& batch) override {
+    if (cpuPending_) switchToGl();
     immediate_.flush();  // the shapes before this text go first
     counters.drawCalls++;
     counters.triangles += long(batch.vertices.size() / 15);
@@ -197,6 +237,10 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixels(Image& out) override {
+    if (cpuPicture()) {
+      cpu_.read(out);
+      return true;
+    }
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
@@ -204,6 +248,10 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixelsFloat(FloatImage& out) override {
+    if (cpuPicture()) {
+      cpu_.readFloat(out);
+      return true;
+    }
     out.width = w_;
     out.height = h_;
     out.rgb.resize(size_t(w_) * h_ * 3);
@@ -211,6 +259,11 @@ class GLRenderer final : public Renderer {
   }
 
   void endFrame() override {
+    if (cpuPending_) {  // the whole frame was drawn on the CPU (or it drew nothing)
+      cpuPending_ = false;
+      if (cpuCleared_) pictureOnCpu_ = true;
+      return;
+    }
     immediate_.flush();
     if (platform_.isWindow()) {
       resolve();
@@ -242,6 +295,88 @@ class GLRenderer final : public Renderer {
   }
 
  private:
+  // --- frames drawn on the CPU (cpu_raster.h) ---
+  // A frame is recorded from beginFrame(). While it is background() and spheres the CPU
+  // rasteriser takes (opaque, culled, Gouraud or unlit, apart on screen), they are drawn
+  // there and GL draws nothing. The first call it does not take switches the frame to GL:
+  // the frame so far is replayed (the clear and the recorded draws, through the GL path),
+  // so a frame is always wholly one or the other. The picture then lives on the CPU until a
+  // frame draws in GL without clearing first: it is copied into GL's buffer (each pixel's
+  // resolved colour into all its samples).
+  enum class CpuFrames { Off, Auto, Always };
+
+  // On llvmpipe the GL path costs about 1 us per front triangle and a fixed ~0.3 ms a frame
+  // (the multisampled buffers' clear and resolve); the CPU about 0.1 us per front triangle
+  // and ~65 ns per vertex for the vertex pass. Auto takes frames up to this many front
+  // triangles (README "Speed": where it stops being faster than the ray caster).
+  static constexpr long kCpuTriangleBudget = 20000;
+
+  bool cpuPicture() const { return cpuPending_ ? cpuCleared_ || pictureOnCpu_ : pictureOnCpu_; }
+
+  bool drawOnCpu(const DrawCall& dc) {
+    const Material& m = dc.material;
+    if (dc.immediate || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
+        !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod != ShadingMethod::Gouraud))
+      return false;
+    // The replay needs the recorded meshes: at most as many as the mesh cache keeps.
+    if (recorded_.size() >= kMeshCacheSize) return false;
+    const long front = dc.mesh->triangleCount() / 2;
+    if (cpuFrames_ == CpuFrames::Auto && cpuTriangles_ + front > kCpuTriangleBudget) return false;
+    PixelRect rect;
+    if (!fast_.vertexPass(dc, pass_) || !cpu_.bounds(pass_, rect)) return false;
+    for (const PixelRect& r : rects_)
+      if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
+    cpu_.drawConvex(pass_, dc.mesh->triangles, rect);
+    rects_.push_back(rect);
+    recorded_.push_back(dc);
+    cpuTriangles_ += front;
+    counters.drawCalls++;
+    counters.cpuSpheres++;
+    return true;
+  }
+
+  // The frame so far through GL: what the CPU drew is drawn again there.
+  void switchToGl() {
+    cpuPending_ = false;
+    counters = {};
+    beginGlFrame(false, beginColour_);  // (a later clear covers the colour)
+    if (cpuCleared_) clear(clearColour_);
+    std::vector<DrawCall> replay;
+    replay.swap(recorded_);
+    for (const DrawCall& dc : replay) draw(dc);
+  }
+
+  // The CPU's picture into GL's draw buffer (a single-sample blit replicates each pixel into
+  // its samples).
+  void uploadCpuPicture() {
+    GLuint tex = 0, fbo = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    const bool f = colourFormat_ == GL_RGBA32F;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
+                 f ? static_cast<const void*>(cpu_.glRowsFloat()) : static_cast<const void*>(cpu_.glRows8()));
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &tex);
+  }
+
+  CpuFrames cpuFrames_ = CpuFrames::Off;
+  bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
+  bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)
+  bool pictureOnCpu_ = false;  // the current picture is the CPU's (GL's buffers are stale)
+  glm::vec4 beginColour_{0}, clearColour_{0};
+  std::vector<DrawCall> recorded_;  // the draws since the clear (for the switch to GL)
+  std::vector<PixelRect> rects_;    // their pixels
+  long cpuTriangles_ = 0;
+  std::vector<PassVertex> pass_;
+  CpuRaster cpu_;
+
   // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
   bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
     immediate_.flush();

@@ -232,8 +232,11 @@ struct SphereRaycaster::Impl {
   };
   std::unordered_map<std::string, VertexPass> lighting;  // the vertex pass (transform feedback)
   std::unordered_map<std::string, RayProgram> casters;
+  GLuint readBack = 0;  // vertexPass(): the buffer read back to the CPU
+  size_t readBackBytes = 0;
 
   ~Impl() {
+    glDeleteBuffers(1, &readBack);
     for (auto& [k, m] : meshes) release(m);
     for (auto& c : colours) glDeleteBuffers(1, &c.buffer), glDeleteTextures(1, &c.texture);
     for (auto& p : proxies) glDeleteVertexArrays(1, &p.vao), glDeleteBuffers(1, &p.vertices), glDeleteBuffers(1, &p.indices);
@@ -388,6 +391,7 @@ SphereRaycaster::Mode SphereRaycaster::modeFromEnvironment() {
   const char* v = std::getenv("P3D_FAST");
   if (v && std::strcmp(v, "0") == 0) return Mode::Off;
   if (v && std::strcmp(v, "1") == 0) return Mode::Always;
+  if (v && std::strcmp(v, "cpu") == 0) return Mode::VertexPassOnly;
   return Mode::Auto;
 }
 
@@ -422,9 +426,42 @@ constexpr int kMaxProxies = 256;
 // ~12,000 pixels a sphere; README "Speed").
 constexpr double kAutoRatio = 0.13;
 
+const float* SphereRaycaster::samplePositions() const { return impl_->samplePos; }
+
+bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& out) {
+  Impl& s = *impl_;
+  if (!dc.mesh || dc.mesh->sphereU < 3) return false;
+  RayMesh& rm = s.mesh(*dc.mesh);
+  const Impl::VertexPass& vp = s.vertexProgram(dc);
+  const size_t bytes = size_t(rm.vertices) * sizeof(PassVertex);
+  if (!s.readBack) glGenBuffers(1, &s.readBack);
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, s.readBack);
+  if (s.readBackBytes < bytes) {
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(bytes), nullptr, GL_STREAM_READ);
+    s.readBackBytes = bytes;
+  }
+  glUseProgram(vp.program.id);
+  vp.program.setCommon(dc);
+  glUniform2f(vp.viewport, float(s.w), float(s.h));
+  glBindVertexArray(rm.vao);
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, s.readBack);
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, rm.vertices);
+  glEndTransformFeedback();
+  glDisable(GL_RASTERIZER_DISCARD);
+  glBindVertexArray(0);
+  out.resize(size_t(rm.vertices));
+  // llvmpipe runs the vertex stage within the draw call: the read-back waits for no pixels.
+  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(bytes), out.data());
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+  return glGetError() == GL_NO_ERROR;
+}
+
 bool SphereRaycaster::draw(const DrawCall& dc, FrameCounters& counters) {
   Impl& s = *impl_;
   const Material& m = dc.material;
+  if (mode_ == Mode::VertexPassOnly) return false;
   if (s.samples == 0 || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
       !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod == ShadingMethod::Flat))
     return false;

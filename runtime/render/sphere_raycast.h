@@ -14,19 +14,22 @@
 // Processing's form, a GL with ARB_sample_shading.
 // P3D_FAST=0 turns it off (every sphere goes through the mesh path, the reference);
 // P3D_FAST=1 ray-casts every sphere it can (the tests); unset: only where it is faster (Auto).
+// P3D_FAST=cpu: it draws nothing, but its vertex pass feeds the CPU rasteriser (cpu_raster.h).
 #pragma once
 #include <glad/gl.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "../core/renderer.h"
+#include "cpu_raster.h"
 
 namespace p3d {
 
 class SphereRaycaster {
  public:
-  enum class Mode { Off, Auto, Always };
+  enum class Mode { Off, Auto, Always, VertexPassOnly };
   explicit SphereRaycaster(Mode mode);
   ~SphereRaycaster();
   // Reads the sample positions of the bound framebuffer; `samples` its sample count.
@@ -35,7 +38,12 @@ class SphereRaycaster {
   bool draw(const DrawCall& dc, FrameCounters& counters);
   void beginFrame() { drawInFrame_ = 0, proxyInFrame_ = 0; }
   bool enabled() const { return mode_ != Mode::Off; }
-  static Mode modeFromEnvironment();  // P3D_FAST: "0" Off, "1" Always, else Auto
+  static Mode modeFromEnvironment();  // P3D_FAST: "0" Off, "1" Always, "cpu" VertexPassOnly, else Auto
+  // The mesh path's own vertex shader over a sphere's vertices, read back (for cpu_raster.h):
+  // per vertex its lit colour and window position. False where the call is not a sphere.
+  bool vertexPass(const DrawCall& dc, std::vector<PassVertex>& out);
+  // The framebuffer's sample positions (init), `samples` (x, y) pairs within the pixel.
+  const float* samplePositions() const;
 
  private:
   struct Impl;
