@@ -91,6 +91,49 @@ class CpuRaster::Helper {
   std::thread thread_;  // last: it starts running in the constructor
 };
 
+void FrontFacets::select(const Mesh& mesh, glm::vec3 eye, bool ortho) {
+  const size_t nt = mesh.triangles.size() / 3, nv = size_t(mesh.vertexCount());
+  if (key_ != mesh.key || planes_.size() != nt) {  // per mesh, once: the facets' planes
+    key_ = mesh.key;
+    planes_.assign(nt, glm::vec4(0));
+    for (size_t t = 0; t < nt; t++) {
+      glm::vec3 p[3];
+      for (int k = 0; k < 3; k++) std::memcpy(&p[k], &mesh.positions[size_t(mesh.triangles[3 * t + size_t(k)]) * 3], 12);
+      glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+      const float len = glm::length(n);
+      if (!(len > 0.0f)) continue;  // no area: the rasteriser draws nothing of it either
+      n /= len;
+      if (glm::dot(n, p[0] + p[1] + p[2]) < 0.0f) n = -n;  // outward (the mesh surrounds the origin)
+      planes_[t] = glm::vec4(n, glm::dot(n, p[0]));
+    }
+    slot_.assign(nv, ~0u);
+  }
+  vertices.clear();
+  triangles.clear();
+  for (size_t t = 0; t < nt; t++) {
+    const glm::vec4 pl = planes_[t];
+    const glm::vec3 n(pl);
+    if (n == glm::vec3(0)) continue;
+    // The sine of the view ray's elevation above the facet's plane (ortho: of the view
+    // direction); kept above -0.25.
+    bool keep;
+    if (ortho) {
+      keep = glm::dot(n, eye) > -0.25f * glm::length(eye);
+    } else {
+      const glm::vec3 corner(mesh.positions[size_t(mesh.triangles[3 * t]) * 3], mesh.positions[size_t(mesh.triangles[3 * t]) * 3 + 1],
+                             mesh.positions[size_t(mesh.triangles[3 * t]) * 3 + 2]);
+      keep = glm::dot(n, eye) - pl.w > -0.25f * glm::length(eye - corner);
+    }
+    if (!keep) continue;
+    for (int k = 0; k < 3; k++) {
+      const uint32_t v = mesh.triangles[3 * t + size_t(k)];
+      if (slot_[v] == ~0u) slot_[v] = uint32_t(vertices.size()), vertices.push_back(v);
+      triangles.push_back(slot_[v]);
+    }
+  }
+  for (uint32_t v : vertices) slot_[v] = ~0u;  // clean for the next call
+}
+
 CpuRaster::CpuRaster() = default;
 CpuRaster::~CpuRaster() = default;
 

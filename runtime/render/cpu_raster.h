@@ -41,6 +41,23 @@ struct PixelRect {
   bool overlaps(const PixelRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
+// The facets of a closed convex mesh that can face the eye, and the vertices they use: the
+// vertex pass and the rasteriser then skip the hidden half. Chosen in object space with a
+// margin (a facet within ~15 degrees of edge-on is kept: the rasteriser's own snapped-area
+// test decides those), so no facet the rasteriser would draw is left out.
+class FrontFacets {
+ public:
+  // `eye`: the eye in object space, or with `ortho` the direction toward it.
+  void select(const Mesh& mesh, glm::vec3 eye, bool ortho);
+  std::vector<uint32_t> vertices;   // mesh vertex ids, in the order the vertex pass runs them
+  std::vector<uint32_t> triangles;  // 3 indices into `vertices` a facet, the mesh's winding
+
+ private:
+  uint64_t key_ = ~uint64_t(0);
+  std::vector<glm::vec4> planes_;  // per facet: outward unit normal, and its distance (w)
+  std::vector<uint32_t> slot_;     // per mesh vertex: its index in `vertices`, or ~0
+};
+
 class CpuRaster {
  public:
   CpuRaster();

@@ -322,11 +322,16 @@ class GLRenderer final : public Renderer {
     if (recorded_.size() >= kMeshCacheSize) return false;
     const long front = dc.mesh->triangleCount() / 2;
     if (cpuFrames_ == CpuFrames::Auto && cpuTriangles_ + front > kCpuTriangleBudget) return false;
+    // Only the facets that can face the eye, and their vertices (about half).
+    const glm::mat4 toObject = glm::inverse(dc.modelview);
+    const bool ortho = dc.projection[2][3] == 0.0f;
+    front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
     PixelRect rect;
-    if (!fast_.vertexPass(dc, pass_) || !cpu_.bounds(pass_, rect)) return false;
+    if (!fast_.vertexPass(dc, pass_, &front_.vertices)) return false;
+    if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
     for (const PixelRect& r : rects_)
       if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
-    cpu_.drawConvex(pass_, dc.mesh->triangles, rect);
+    cpu_.drawConvex(pass_, front_.triangles, rect);
     rects_.push_back(rect);
     recorded_.push_back(dc);
     cpuTriangles_ += front;
@@ -374,6 +379,7 @@ class GLRenderer final : public Renderer {
   std::vector<DrawCall> recorded_;  // the draws since the clear (for the switch to GL)
   std::vector<PixelRect> rects_;    // their pixels
   long cpuTriangles_ = 0;
+  FrontFacets front_;
   std::vector<PassVertex> pass_;
   CpuRaster cpu_;
 

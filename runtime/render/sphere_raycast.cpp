@@ -232,11 +232,12 @@ struct SphereRaycaster::Impl {
   };
   std::unordered_map<std::string, VertexPass> lighting;  // the vertex pass (transform feedback)
   std::unordered_map<std::string, RayProgram> casters;
-  GLuint readBack = 0;  // vertexPass(): the buffer read back to the CPU
+  GLuint readBack = 0, readBackIds = 0;  // vertexPass(): the buffer read back, the vertex ids
   size_t readBackBytes = 0;
 
   ~Impl() {
     glDeleteBuffers(1, &readBack);
+    glDeleteBuffers(1, &readBackIds);
     for (auto& [k, m] : meshes) release(m);
     for (auto& c : colours) glDeleteBuffers(1, &c.buffer), glDeleteTextures(1, &c.texture);
     for (auto& p : proxies) glDeleteVertexArrays(1, &p.vao), glDeleteBuffers(1, &p.vertices), glDeleteBuffers(1, &p.indices);
@@ -428,12 +429,14 @@ constexpr double kAutoRatio = 0.13;
 
 const float* SphereRaycaster::samplePositions() const { return impl_->samplePos; }
 
-bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& out) {
+bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& out, const std::vector<uint32_t>* ids) {
   Impl& s = *impl_;
   if (!dc.mesh || dc.mesh->sphereU < 3) return false;
   RayMesh& rm = s.mesh(*dc.mesh);
   const Impl::VertexPass& vp = s.vertexProgram(dc);
-  const size_t bytes = size_t(rm.vertices) * sizeof(PassVertex);
+  const size_t count = ids ? ids->size() : size_t(rm.vertices);
+  if (count == 0) return out.clear(), true;
+  const size_t bytes = count * sizeof(PassVertex);
   if (!s.readBack) glGenBuffers(1, &s.readBack);
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, s.readBack);
   if (s.readBackBytes < bytes) {
@@ -447,11 +450,18 @@ bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& ou
   glEnable(GL_RASTERIZER_DISCARD);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, s.readBack);
   glBeginTransformFeedback(GL_POINTS);
-  glDrawArrays(GL_POINTS, 0, rm.vertices);
+  if (ids) {  // points in the order of the ids: transform feedback keeps that order
+    if (!s.readBackIds) glGenBuffers(1, &s.readBackIds);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.readBackIds);  // (into this VAO, the pass's own)
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(count * 4), ids->data(), GL_STREAM_DRAW);
+    glDrawElements(GL_POINTS, GLsizei(count), GL_UNSIGNED_INT, nullptr);
+  } else {
+    glDrawArrays(GL_POINTS, 0, rm.vertices);
+  }
   glEndTransformFeedback();
   glDisable(GL_RASTERIZER_DISCARD);
   glBindVertexArray(0);
-  out.resize(size_t(rm.vertices));
+  out.resize(count);
   // llvmpipe runs the vertex stage within the draw call: the read-back waits for no pixels.
   glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(bytes), out.data());
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);

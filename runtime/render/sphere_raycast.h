@@ -40,8 +40,9 @@ class SphereRaycaster {
   bool enabled() const { return mode_ != Mode::Off; }
   static Mode modeFromEnvironment();  // P3D_FAST: "0" Off, "1" Always, "cpu" VertexPassOnly, else Auto
   // The mesh path's own vertex shader over a sphere's vertices, read back (for cpu_raster.h):
-  // per vertex its lit colour and window position. False where the call is not a sphere.
-  bool vertexPass(const DrawCall& dc, std::vector<PassVertex>& out);
+  // per vertex its lit colour and window position; only vertices `ids` (in that order), or all.
+  // False where the call is not a sphere.
+  bool vertexPass(const DrawCall& dc, std::vector<PassVertex>& out, const std::vector<uint32_t>* ids = nullptr);
   // The framebuffer's sample positions (init), `samples` (x, y) pairs within the pixel.
   const float* samplePositions() const;
 
