@@ -9,6 +9,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -86,11 +87,9 @@ class GLRenderer final : public Renderer {
     // buffer), with the ray caster's vertex pass; P3D_FAST=0 never, =1 never (the ray caster
     // alone, for its tests), =cpu wherever they apply (tests), unset where they are faster.
     const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
-    cpuFrames_ = platform_.isWindow() || samples_ > 4 || mode == SphereRaycaster::Mode::Off ||
-                         mode == SphereRaycaster::Mode::Always
-                     ? CpuFrames::Off
-                     : (mode == SphereRaycaster::Mode::VertexPassOnly ? CpuFrames::Always : CpuFrames::Auto);
-    if (cpuFrames_ != CpuFrames::Off) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
+    cpuFrames_ = !platform_.isWindow() && samples_ <= 4 &&
+                 (mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly);
+    if (cpuFrames_) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
     return true;
   }
 
@@ -139,13 +138,11 @@ class GLRenderer final : public Renderer {
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
-    if (cpuFrames_ != CpuFrames::Off) {  // recorded: drawn on the CPU while the frame allows
+    if (cpuFrames_) {  // recorded: drawn on the CPU while the frame allows
       cpuPending_ = true;
       cpuCleared_ = false;
       beginColour_ = color;
-      recorded_.clear();
-      rects_.clear();
-      cpuTriangles_ = 0;
+      forgetRecording();
       if (clearColor) clear(color);
       return;
     }
@@ -181,9 +178,7 @@ class GLRenderer final : public Renderer {
     if (cpuPending_) {
       cpuCleared_ = true;
       clearColour_ = c;
-      recorded_.clear();
-      rects_.clear();
-      cpuTriangles_ = 0;
+      forgetRecording();  // a clear hides everything before it
       cpu_.clear(c);
       return;
     }
@@ -303,13 +298,20 @@ class GLRenderer final : public Renderer {
   // so a frame is always wholly one or the other. The picture then lives on the CPU until a
   // frame draws in GL without clearing first: it is copied into GL's buffer (each pixel's
   // resolved colour into all its samples).
-  enum class CpuFrames { Off, Auto, Always };
-
   // On llvmpipe the GL path costs about 1 us per front triangle and a fixed ~0.3 ms a frame
-  // (the multisampled buffers' clear and resolve); the CPU about 0.1 us per front triangle
-  // and ~65 ns per vertex for the vertex pass. Auto takes frames up to this many front
-  // triangles (README "Speed": where it stops being faster than the ray caster).
-  static constexpr long kCpuTriangleBudget = 20000;
+  // (the multisampled buffers' clear and resolve), the ray caster ~60 ns per covered pixel;
+  // the CPU path ~50 ns per front facet and ~35 ns per vertex for the vertex pass, on two
+  // threads, and was faster in every chapter sketch at every detail (README "Speed"), so
+  // Auto takes every frame it can. A frame past this many facets goes to GL all the same:
+  // the CPU's buffers grow with it.
+  static constexpr long kCpuTriangleBudget = 2000000;
+
+  void forgetRecording() {
+    recorded_.clear();
+    meshesInFrame_.clear();
+    rects_.clear();
+    cpuTriangles_ = 0;
+  }
 
   bool cpuPicture() const { return cpuPending_ ? cpuCleared_ || pictureOnCpu_ : pictureOnCpu_; }
 
@@ -318,10 +320,14 @@ class GLRenderer final : public Renderer {
     if (dc.immediate || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
         !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod != ShadingMethod::Gouraud))
       return false;
-    // The replay needs the recorded meshes: at most as many as the mesh cache keeps.
-    if (recorded_.size() >= kMeshCacheSize) return false;
+    // The replay needs the recorded meshes alive. The sphere cache (core/mesh.h) keeps the
+    // kMeshCacheSize most recently used and builds a new detail before draw() sees it: with
+    // at most kMeshCacheSize - 1 of the frame's own in it, what it dropped for the newcomer
+    // was none of them. So a frame holds that many different meshes at most.
+    const bool newMesh = std::find(meshesInFrame_.begin(), meshesInFrame_.end(), dc.mesh) == meshesInFrame_.end();
+    if (newMesh && meshesInFrame_.size() + 1 >= kMeshCacheSize) return false;
     const long front = dc.mesh->triangleCount() / 2;
-    if (cpuFrames_ == CpuFrames::Auto && cpuTriangles_ + front > kCpuTriangleBudget) return false;
+    if (cpuTriangles_ + front > kCpuTriangleBudget) return false;
     // Only the facets that can face the eye, and their vertices (about half).
     const glm::mat4 toObject = glm::inverse(dc.modelview);
     const bool ortho = dc.projection[2][3] == 0.0f;
@@ -334,6 +340,7 @@ class GLRenderer final : public Renderer {
     cpu_.drawConvex(pass_, front_.triangles, rect);
     rects_.push_back(rect);
     recorded_.push_back(dc);
+    if (newMesh) meshesInFrame_.push_back(dc.mesh);
     cpuTriangles_ += front;
     counters.drawCalls++;
     counters.cpuSpheres++;
@@ -344,6 +351,7 @@ class GLRenderer final : public Renderer {
   void switchToGl() {
     cpuPending_ = false;
     counters = {};
+    if (cpuCleared_) pictureOnCpu_ = false;  // the clear replaces the last picture anyway
     beginGlFrame(false, beginColour_);  // (a later clear covers the colour)
     if (cpuCleared_) clear(clearColour_);
     std::vector<DrawCall> replay;
@@ -371,12 +379,13 @@ class GLRenderer final : public Renderer {
     glDeleteTextures(1, &tex);
   }
 
-  CpuFrames cpuFrames_ = CpuFrames::Off;
+  bool cpuFrames_ = false;     // headless, and P3D_FAST lets it
   bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
   bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)
   bool pictureOnCpu_ = false;  // the current picture is the CPU's (GL's buffers are stale)
   glm::vec4 beginColour_{0}, clearColour_{0};
   std::vector<DrawCall> recorded_;  // the draws since the clear (for the switch to GL)
+  std::vector<const Mesh*> meshesInFrame_;  // their meshes, each once
   std::vector<PixelRect> rects_;    // their pixels
   long cpuTriangles_ = 0;
   FrontFacets front_;

@@ -6,14 +6,20 @@ target_link_libraries(p3d_raycast_scenes PRIVATE p3d)
 target_compile_options(p3d_raycast_scenes PRIVATE ${P3D_WARNINGS})
 set_target_properties(p3d_raycast_scenes PROPERTIES OUTPUT_NAME raycast_scenes RUNTIME_OUTPUT_DIRECTORY ${P3D_RAYCAST_DIR})
 
+add_executable(p3d_cpu_frames cpu_frames.cpp)
+target_link_libraries(p3d_cpu_frames PRIVATE p3d)
+target_compile_options(p3d_cpu_frames PRIVATE ${P3D_WARNINGS})
+set_target_properties(p3d_cpu_frames PROPERTIES OUTPUT_NAME cpu_frames RUNTIME_OUTPUT_DIRECTORY ${P3D_RAYCAST_DIR})
+
 add_executable(test_raycast test_raycast.cpp)
 target_include_directories(test_raycast PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
 target_link_libraries(test_raycast PRIVATE p3d_core GTest::gtest_main)
 target_compile_options(test_raycast PRIVATE ${P3D_WARNINGS})
 target_compile_definitions(test_raycast PRIVATE P3D_RAYCAST_SCENES="$<TARGET_FILE:p3d_raycast_scenes>"
+                           P3D_CPU_FRAMES="$<TARGET_FILE:p3d_cpu_frames>"
                            P3D_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            P3D_SINGLE_SAMPLE_DIR="${CMAKE_BINARY_DIR}/tests/pixels/single-sample")
-add_dependencies(test_raycast p3d_raycast_scenes ${P3D_CHAPTER_SKETCHES})
+add_dependencies(test_raycast p3d_raycast_scenes p3d_cpu_frames ${P3D_CHAPTER_SKETCHES})
 foreach(sketch ${P3D_CHAPTER_SKETCHES})
   add_dependencies(test_raycast p3d_pixels_${sketch}_1x)  # tests/pixels: single-sampled builds
 endforeach()

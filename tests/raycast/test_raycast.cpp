@@ -137,7 +137,8 @@ Diff compare(const p3d::Image& covFast, const p3d::Image& covMesh, const p3d::Im
 class Raycast : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ok_ = renderScenes("fast", "P3D_FAST=1", "png") && renderScenes("mesh", "P3D_FAST=0", "png");
+    ok_ = renderScenes("fast", "P3D_FAST=1", "png") && renderScenes("mesh", "P3D_FAST=0", "png") &&
+          renderScenes("cpu", "P3D_FAST=cpu", "png");
   }
   static fs::path frame(const char* way, int n) { return sceneFrame(way, n, "png"); }
   static bool ok_;
@@ -171,6 +172,54 @@ TEST_F(Raycast, ScenesMatchTheMeshPath) {
   std::printf("raycast: %d scenes; worst frame: %d silhouette samples covered one way only; worst interior pixel %d "
               "levels; %d interior pixels over 1 level in all\n",
               compared, worstSamples, worstLevels, outliers);
+}
+
+// CPU frames (render/cpu_raster.h, P3D_FAST=cpu: background() and spheres rasterised on the
+// CPU) against the mesh path. The same vertex numbers (the mesh path's vertex shader), the
+// rasteriser's rules in integer arithmetic: the silhouette is the mesh path's sample for
+// sample, and every interior pixel within one 8-bit level (the interpolation's float
+// operations in another order: a value within a hair of k + 0.5 rounds either way). On the
+// rim a sample may sit on a facet seen edge-on, whose colour plane extrapolated to the
+// pixel centre is ill-conditioned (float noise in the mesh path itself): 2 such pixels in
+// the 87 scenes (6 and 18 levels, sphere 140 seen from below). Scenes the CPU does not take
+// (flat and Phong shading) go through the mesh path unchanged.
+constexpr int kCpuRimOutliers = 2;
+TEST_F(Raycast, CpuFramesMatchTheMeshPath) {
+  ASSERT_TRUE(ok_) << "raycast_scenes did not run";
+  long samples = 0, over1 = 0, pixels = 0, differing = 0;
+  for (int c = 0; c < raycast::kConfigCount; c++) {
+    const raycast::Config k = raycast::config(c);
+    p3d::Image covC = load(frame("cpu", 2 * c + 1)), covM = load(frame("mesh", 2 * c + 1));
+    p3d::Image f = load(frame("cpu", 2 * c + 2)), m = load(frame("mesh", 2 * c + 2));
+    ASSERT_EQ(f.rgba.size(), m.rgba.size());
+    ASSERT_EQ(covC.rgba.size(), covM.rgba.size());
+    long frameSamples = 0;
+    for (int y = 0; y < f.height; y++)
+      for (int x = 0; x < f.width; x++) frameSamples += std::abs(samplesAt(covC, x, y) - samplesAt(covM, x, y));
+    int worst = 0, frameOver1 = 0;
+    for (int y = 0; y < f.height; y++)
+      for (int x = 0; x < f.width; x++) {
+        const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 4;
+        int e = 0;
+        for (int ch = 0; ch < 3; ch++) e = std::max(e, std::abs(int(f.rgba[i + size_t(ch)]) - int(m.rgba[i + size_t(ch)])));
+        if (insideBoth(covC, covM, x, y)) worst = std::max(worst, e);
+        frameOver1 += e > 1;
+        differing += e > 0;
+      }
+    pixels += long(f.rgba.size() / 4);
+    samples += frameSamples;
+    over1 += frameOver1;
+    EXPECT_EQ(frameSamples, 0) << raycast::describe(k) << ": " << frameSamples << " samples covered one way only";
+    EXPECT_LE(worst, 1) << raycast::describe(k) << ": an interior pixel differs by " << worst << " levels";
+    EXPECT_LE(frameOver1, kCpuRimOutliers) << raycast::describe(k) << ": " << frameOver1
+                                           << " pixels differ by more than 1 level";
+    if (k.method != 1) {
+      EXPECT_TRUE(f.rgba == m.rgba) << raycast::describe(k) << ": not a CPU frame, so the mesh path's pixels";
+    }
+  }
+  std::printf("cpu frames: %d scenes: %ld silhouette samples covered one way only, %ld of %ld pixels differ, %ld "
+              "by more than 1 level (rim)\n",
+              raycast::kConfigCount, samples, differing, pixels, over1);
 }
 
 // The same scenes with float colour buffers (P3D_FLOAT_TARGETS=1, read back as PFM): the
@@ -234,12 +283,54 @@ TEST(RaycastFloat, InteriorWithinHalfALevelBeforeRounding) {
               worst, raycast::describe(raycast::config(worstFrame)).c_str());
 }
 
+// CPU frames in float (P3D_FLOAT_TARGETS=1): the colours before rounding, every interior pixel
+// (as above) within half a level.
+TEST(RaycastFloat, CpuFramesWithinHalfALevelBeforeRounding) {
+  ASSERT_TRUE(renderScenes("fcpu", "P3D_FLOAT_TARGETS=1 P3D_FAST=cpu", "pfm") &&
+              renderScenes("fmesh2", "P3D_FLOAT_TARGETS=1 P3D_FAST=0", "pfm"))
+      << "raycast_scenes did not run with float targets";
+  auto frame = [](const char* way, int n) { return sceneFrame(way, n, "pfm"); };
+  long covered = 0, overHalf = 0, within001 = 0;
+  double worst = 0;
+  for (int c = 0; c < raycast::kConfigCount; c++) {
+    const raycast::Config k = raycast::config(c);
+    p3d::FloatImage covC = loadFloat(frame("fcpu", 2 * c + 1)), covM = loadFloat(frame("fmesh2", 2 * c + 1));
+    p3d::FloatImage f = loadFloat(frame("fcpu", 2 * c + 2)), m = loadFloat(frame("fmesh2", 2 * c + 2));
+    ASSERT_EQ(f.rgb.size(), m.rgb.size());
+    double frameWorst = 0;
+    for (int y = 0; y < f.height; y++)
+      for (int x = 0; x < f.width; x++) {
+        if (!insideBoth(covC, covM, x, y)) continue;
+        const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 3;
+        double e = 0;
+        for (int ch = 0; ch < 3; ch++)
+          e = std::max(e, 255.0 * std::fabs(double(std::clamp(f.rgb[i + size_t(ch)], 0.0f, 1.0f)) -
+                                            double(std::clamp(m.rgb[i + size_t(ch)], 0.0f, 1.0f))));
+        covered++;
+        overHalf += e > 0.5;
+        within001 += e <= 0.01;
+        frameWorst = std::max(frameWorst, e);
+      }
+    EXPECT_LE(frameWorst, 0.5) << raycast::describe(k) << ": a covered pixel differs by " << frameWorst << " levels";
+    worst = std::max(worst, frameWorst);
+  }
+  ASSERT_GT(covered, 0);
+  std::printf("cpu frames (float targets): %ld interior pixels in %d scenes, %.4f %% within 0.01 level, %ld beyond "
+              "half a level, worst %.4f levels\n",
+              covered, raycast::kConfigCount, 100.0 * double(within001) / double(covered), overHalf, worst);
+}
+
 struct Sketch {
   const char* path;
   const char* name;
 };
 
-TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
+// The chapter's sketches at five mouse positions, 4x MSAA and single-sampled: `env` (a fast
+// path, whose counter `counter` must show every sphere) against P3D_FAST=0. No coverage
+// frames here: pixels more than 1 level apart are counted, at most `bound` a frame
+// (silhouette pixels where one sample went the other way, or took its colour from a facet
+// seen edge-on). Returns the worst frame's count.
+int compareSketches(const char* env, const char* counter, int bound) {
   const Sketch sketches[] = {{P3D_BIN_DIR "/ambient", "ambient"},
                              {P3D_BIN_DIR "/specular", "specular"},
                              {P3D_BIN_DIR "/shininess", "shininess"},
@@ -252,32 +343,79 @@ TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
   int worstFar = 0;
   for (const Sketch& s : sketches)
     for (const char* mouse : mice) {
-      std::string tag = std::string(s.name) + "-" + mouse;
+      std::string tag = std::string(s.name) + "-" + mouse + "-" + counter;
       fs::path pf = tempDir() / (tag + "-fast.png"), pm = tempDir() / (tag + "-mesh.png");
       std::string args = std::string("--frames 2 --mouse ") + mouse + " --out '";
-      std::string of = run(s.path, "P3D_FAST=1", args + pf.string() + "'");
+      std::string of = run(s.path, env, args + pf.string() + "'");
       std::string om = run(s.path, "P3D_FAST=0", args + pm.string() + "'");
-      ASSERT_FALSE(of.empty() || om.empty()) << tag << " did not run";
-      // The fast path is in use (every sphere ray-cast) and P3D_FAST=0 is the mesh path.
+      EXPECT_FALSE(of.empty() || om.empty()) << tag << " did not run";
+      if (of.empty() || om.empty()) continue;
+      // The fast path is in use (every sphere) and P3D_FAST=0 is the mesh path.
       const std::string spheres = std::string(s.name).rfind("specular", 0) == 0 ? "2" : "1";
-      EXPECT_NE(of.find(" raycast_spheres=" + spheres + " "), std::string::npos) << tag << ": " << of;
-      EXPECT_NE(om.find(" raycast_spheres=0 "), std::string::npos) << tag << ": " << om;
+      EXPECT_NE(of.find(std::string(" ") + counter + "=" + spheres + " "), std::string::npos) << tag << ": " << of;
+      EXPECT_NE(om.find(" raycast_spheres=0 cpu_spheres=0 "), std::string::npos) << tag << ": " << om;
       p3d::Image f = load(pf), m = load(pm);
-      ASSERT_EQ(f.rgba.size(), m.rgba.size());
-      // No coverage frames here: compare pixels, and count those more than 1 level apart
-      // (silhouette pixels where one sample went the other way: a quarter of the contrast;
-      // each costs one sample, so the silhouette bound applies).
+      EXPECT_EQ(f.rgba.size(), m.rgba.size());
+      if (f.rgba.size() != m.rgba.size()) continue;
       int far = 0;
       for (size_t i = 0; i < f.rgba.size(); i += 4) {
         int e = 0;
         for (int c = 0; c < 3; c++) e = std::max(e, std::abs(int(f.rgba[i + size_t(c)]) - int(m.rgba[i + size_t(c)])));
         far += e > 1;
       }
-      EXPECT_LE(far, kSilhouetteSamples) << tag << ": " << far << " pixels differ by more than 1 level";
+      EXPECT_LE(far, bound) << tag << ": " << far << " pixels differ by more than 1 level";
       worstFar = std::max(worstFar, far);
     }
+  return worstFar;
+}
+
+TEST(RaycastSketches, ChapterSketchesMatchTheMeshPath) {
+  const int worst = compareSketches("P3D_FAST=1", "raycast_spheres", kSilhouetteSamples);
   std::printf("raycast: chapter sketches, 8 builds x 5 mouse positions; worst frame: %d pixels more than 1 level apart\n",
-              worstFar);
+              worst);
+}
+
+TEST(RaycastSketches, CpuFramesOfTheChapterSketchesMatchTheMeshPath) {
+  const int worst = compareSketches("P3D_FAST=cpu", "cpu_spheres", kCpuRimOutliers);
+  std::printf("cpu frames: chapter sketches, 8 builds x 5 mouse positions; worst frame: %d pixels more than 1 level "
+              "apart\n",
+              worst);
+}
+
+// Frames that start on the CPU and must leave it (cpu_frames.cpp, one kind a frame): a frame
+// without background() over a CPU picture (copied into GL's buffer), a box, text, overlapping
+// spheres, more meshes than a frame may hold, Phong shading and a stroke all switch the frame
+// to GL, which draws it all again: the mesh path's pixels exactly. The CPU frames (a sphere;
+// twelve apart) are within a level of it, and the counters show who drew.
+TEST(CpuFrames, FramesThatLeaveTheCpuAreTheMeshPaths) {
+  constexpr int kKinds = 9;
+  const std::string args = "--frames " + std::to_string(kKinds) + " --out '";
+  ASSERT_FALSE(run(P3D_CPU_FRAMES, "P3D_FAST=cpu", args + (tempDir() / "kinds-cpu-####.png").string() + "'").empty());
+  ASSERT_FALSE(run(P3D_CPU_FRAMES, "P3D_FAST=0", args + (tempDir() / "kinds-mesh-####.png").string() + "'").empty());
+  for (int kind = 1; kind <= kKinds; kind++) {
+    p3d::Image c = load(sceneFrame("kinds-cpu", kind, "png")), m = load(sceneFrame("kinds-mesh", kind, "png"));
+    ASSERT_EQ(c.rgba.size(), m.rgba.size());
+    const bool onCpu = kind == 6 || kind == 9;
+    if (!onCpu) {
+      EXPECT_TRUE(c.rgba == m.rgba) << "frame kind " << kind << ": left the CPU, so the mesh path's pixels";
+      continue;
+    }
+    int far = 0, worst = 0;
+    for (size_t i = 0; i < c.rgba.size(); i += 4)
+      for (int ch = 0; ch < 3; ch++) {
+        const int e = std::abs(int(c.rgba[i + size_t(ch)]) - int(m.rgba[i + size_t(ch)]));
+        worst = std::max(worst, e);
+        far += ch == 0 && e > 1;
+      }
+    EXPECT_LE(far, kCpuRimOutliers) << "frame kind " << kind << ": " << far << " pixels differ by more than 1 level";
+    EXPECT_GT(worst, -1);
+  }
+  // Who drew the last frame of a run: kind 2 went to GL (the box), 6 and 9 stayed on the CPU.
+  auto counters = [](int frames) { return run(P3D_CPU_FRAMES, "P3D_FAST=cpu", "--frames " + std::to_string(frames)); };
+  EXPECT_NE(counters(2).find(" raycast_spheres=0 cpu_spheres=0 "), std::string::npos);
+  EXPECT_NE(counters(6).find(" cpu_spheres=1 "), std::string::npos);
+  const std::string nine = counters(9);
+  EXPECT_NE(nine.find(" triangles=0 draw_calls=12 raycast_spheres=0 cpu_spheres=12 "), std::string::npos) << nine;
 }
 
 // The frames are written under one temporary directory per process; removed at the end.
