@@ -83,11 +83,11 @@ class GLRenderer final : public Renderer {
     if (!shaders_.init(error, platform_.name())) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
-    // Frames of spheres on the CPU (cpu_raster.h): headless only (a window shows GL's
-    // buffer), with the ray caster's vertex pass; P3D_FAST=0 never, =1 never (the ray caster
-    // alone, for its tests), =cpu wherever they apply (tests), unset where they are faster.
+    // Frames of spheres on the CPU (cpu_raster.h), with the ray caster's vertex pass (a
+    // window shows their picture through a texture): P3D_FAST unset or =cpu; =0 never (the
+    // mesh path), =1 never (the ray caster alone, for its tests).
     const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
-    cpuFrames_ = !platform_.isWindow() && samples_ <= 4 &&
+    cpuFrames_ = samples_ <= 4 &&
                  (mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly);
     if (cpuFrames_) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
     return true;
@@ -134,6 +134,9 @@ class GLRenderer final : public Renderer {
     glDeleteFramebuffers(2, fbos);
     GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
     glDeleteRenderbuffers(3, rbs);
+    glDeleteFramebuffers(1, &cpuFbo_);
+    glDeleteTextures(1, &cpuTexture_);
+    cpuFbo_ = cpuTexture_ = 0;
     drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
@@ -257,30 +260,36 @@ class GLRenderer final : public Renderer {
     if (cpuPending_) {  // the whole frame was drawn on the CPU (or it drew nothing)
       cpuPending_ = false;
       if (cpuCleared_) pictureOnCpu_ = true;
+      if (platform_.isWindow()) present(pictureOnCpu_ ? cpuPictureFbo() : (resolve(), resolveFbo_));
       return;
     }
     immediate_.flush();
     if (platform_.isWindow()) {
       resolve();
-      int fw = 0, fh = 0;
-      platform_.framebufferSize(fw, fh);
-      // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
-      // mapping shares. Black bars; GL's rows count from the bottom.
-      Viewport v = fitViewport(w_, h_, fw, fh);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      if (v.w != fw || v.h != fh) {
-        glClearColor(0, 0, 0, 1);
-        glClear(GL_COLOR_BUFFER_BIT);
-      }
-      const int y0 = fh - (v.y + v.h);
-      glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
-                        (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
-      platform_.swap();
-      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+      present(resolveFbo_);
     } else {
       glFinish();  // llvmpipe renders at flush: finish so a frame's time is its real cost
     }
+  }
+
+  // The picture in framebuffer `from` to the window, and swap.
+  void present(GLuint from) {
+    int fw = 0, fh = 0;
+    platform_.framebufferSize(fw, fh);
+    // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
+    // mapping shares. Black bars; GL's rows count from the bottom.
+    Viewport v = fitViewport(w_, h_, fw, fh);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (v.w != fw || v.h != fh) {
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    const int y0 = fh - (v.y + v.h);
+    glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
+                      (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
+    platform_.swap();
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   }
 
   int samples() const override { return samples_; }
@@ -359,27 +368,37 @@ class GLRenderer final : public Renderer {
     for (const DrawCall& dc : replay) draw(dc);
   }
 
-  // The CPU's picture into GL's draw buffer (a single-sample blit replicates each pixel into
-  // its samples).
-  void uploadCpuPicture() {
-    GLuint tex = 0, fbo = 0;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
+  // The CPU's picture in a single-sample framebuffer of its own (a texture), for the window
+  // or for a GL frame drawn over it.
+  GLuint cpuPictureFbo() {
     const bool f = colourFormat_ == GL_RGBA32F;
+    if (!cpuFbo_) {
+      glGenTextures(1, &cpuTexture_);
+      glBindTexture(GL_TEXTURE_2D, cpuTexture_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+      glGenFramebuffers(1, &cpuFbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, cpuFbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cpuTexture_, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    }
+    glBindTexture(GL_TEXTURE_2D, cpuTexture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
-                 f ? static_cast<const void*>(cpu_.glRowsFloat()) : static_cast<const void*>(cpu_.glRows8()));
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w_, h_, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
+                    f ? static_cast<const void*>(cpu_.glRowsFloat()) : static_cast<const void*>(cpu_.glRows8()));
+    return cpuFbo_;
+  }
+
+  // The CPU's picture into GL's draw buffer: a single-sample blit into a multisampled
+  // buffer replicates each pixel into its samples.
+  void uploadCpuPicture() {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cpuPictureFbo());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
     glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteTextures(1, &tex);
   }
 
-  bool cpuFrames_ = false;     // headless, and P3D_FAST lets it
+  GLuint cpuFbo_ = 0, cpuTexture_ = 0;
+  bool cpuFrames_ = false;     // P3D_FAST lets it
   bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
   bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)
   bool pictureOnCpu_ = false;  // the current picture is the CPU's (GL's buffers are stale)

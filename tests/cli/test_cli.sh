@@ -165,22 +165,23 @@ check "--out /dev/null leaves /dev/null a device" '"$bin/emissive" --headless --
 
 # The program cache (runtime/render/program_cache.h): a first run saves the linked programs, a
 # second loads them and draws the same picture; damaged files are replaced, not trusted; off
-# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling.
-P3D_PROGRAM_CACHE=0 "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-none.png 2>/dev/null
-P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-first.png 2>/dev/null; rc1=$?
+# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling. (`specular` with the
+# ray caster, P3D_FAST=1: three programs; on the CPU path it needs only its vertex pass.)
+P3D_FAST=1 P3D_PROGRAM_CACHE=0 "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-none.png 2>/dev/null
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-first.png 2>/dev/null; rc1=$?
 nfiles=$(ls "$tmp/pc"/*.bin 2>/dev/null | wc -l)
-P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-second.png 2>/dev/null; rc2=$?
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-second.png 2>/dev/null; rc2=$?
 check "program cache: a first run saves its programs ($nfiles files)" '[ $rc1 -eq 0 ] && [ "$nfiles" -ge 2 ]'
 check "program cache: the run that loads them draws the same picture" '[ $rc2 -eq 0 ] && cmp -s pc-none.png pc-first.png && cmp -s pc-none.png pc-second.png'
 for f in "$tmp/pc"/*.bin; do head -c 100 "$f" > "$f.cut"; mv "$f.cut" "$f"; done           # truncated
 f1=$(ls "$tmp/pc"/*.bin | head -n 1); printf 'P3DPROG1 garbage garbage garbage' > "$f1"        # lying header
-P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-damaged.png 2>/dev/null; rc=$?
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-damaged.png 2>/dev/null; rc=$?
 big=$(find "$tmp/pc" -name '*.bin' -size +1k | wc -l)
 check "program cache: damaged files are recompiled and rewritten, same picture" '[ $rc -eq 0 ] && cmp -s pc-none.png pc-damaged.png && [ "$big" -eq "$nfiles" ]'
-P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off "$bin/specular" --headless --frames 1 --out pc-off.png 2>/dev/null
+P3D_FAST=1 P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off "$bin/specular" --headless --frames 1 --out pc-off.png 2>/dev/null
 check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" ]'
 : > not-a-dir
-err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_FAST=1 P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
 check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
 
 # Two backends (different builds of llvmpipe that refuse each other's binaries) keep their own
@@ -194,7 +195,7 @@ after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7
 check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
 mkdir -p "$tmp/pc-full"
 (cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
-P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
 left=$(ls "$tmp/pc-full"/old*.bin | wc -l); own=$(ls "$tmp/pc-full"/*.bin | grep -vc '/old')
 check "program cache: kept to 1000 files, the oldest removed ($left old, $own new)" '[ $rc -eq 0 ] && [ "$left" -eq 1000 ] && [ -e "$tmp/pc-full/old1005.bin" ] && [ "$own" -ge 2 ]'
 

@@ -63,6 +63,9 @@ wait
 exits0()  { [ "$(cat "$1.rc" 2>/dev/null)" = 0 ] && [ -s "$1.png" ]; }
 same()    { exits0 "$1" && exits0 "$2" && cmp -s "$1.png" "$2.png"; }
 differs() { exits0 "$1" && exits0 "$2" && ! cmp -s "$1.png" "$2.png"; }
+# the same picture up to one level per channel (two drawing paths: the CPU frames and GL's
+# mesh path round the last bit of an interpolation either way; tests/raycast bounds it)
+near()    { exits0 "$1" && exits0 "$2" && [ "$(compare -metric PAE "$1.png" "$2.png" null: 2>&1 | sed 's/ .*//')" -le 257 ]; }
 # exactly one stderr line containing the (fixed) text
 once()    { [ "$(grep -cF -- "$2" "$1.err")" -eq 1 ]; }
 # stderr holds nothing but the "wrote NAME.png" notice
@@ -94,7 +97,8 @@ check "sphereDetail(720): no message, sphere drawn" 'quiet det720 && differs det
 check "sphere(0) == background only, no message" 'same rad0 bg && quiet rad0'
 check "sphere(NAN) == background only" 'same radnan bg'
 check "sphere(NAN): one message" 'once radnan "sphere(nan): the radius must be a finite number; not drawn"'
-check "sphere(-50) == sphere(50) (lit side stays outside), no message" 'same radneg default && quiet radneg'
+# (The mirrored sphere is not culled, so it takes GL's mesh path; sphere(50) the CPU's.)
+check "sphere(-50) == sphere(50) within a level (lit side stays outside), no message" 'near radneg default && quiet radneg'
 
 # scale
 check "scale(0) == background only" 'same scale0 bg'
