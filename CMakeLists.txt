@@ -81,7 +81,9 @@ if(EGL_FOUND)
 endif()
 # Never link libGL: GLFW loads it itself, and linking it breaks OSMesa. OSMesa and EGL are
 # not linked either: the backends dlopen them.
-target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW ${CMAKE_DL_LIBS})
+# Threads: the CPU rasteriser's helper thread (render/cpu_raster.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------

@@ -1,7 +1,9 @@
-// bench_fast.cpp - the ray caster (P3D_FAST=1) against the mesh path (P3D_FAST=0), and what a
-// user gets by default (P3D_FAST unset: the runtime picks per sphere): each chapter sketch
-// headless at 400x300 at three mouse positions, and the floor (bench_floor: a frame that only
-// clears; the frame time includes glFinish, as every sketch's does).
+// bench_fast.cpp - the fast path (P3D_FAST unset, what a user gets: frames of spheres drawn on
+// the CPU, render/cpu_raster.h) against the mesh path (P3D_FAST=0), and the ray caster
+// (P3D_FAST=1) beside them: each chapter sketch headless at 400x300 at three mouse positions,
+// against the goal (a tenth of processing.js on SwiftShader: 46 ms shininess, 62 ms
+// specular, 6 ms ambient, 5 ms emissive), and the floors (bench_floor: a frame that only
+// clears; on GL the frame time includes glFinish, as every sketch's does).
 //
 // A benchmark, not a test: it prints a table and asserts nothing. Each cell is the median
 // over the runs of each run's median (p90) frame time; runs alternate between the two paths
@@ -37,37 +39,42 @@ int main(int argc, char** argv) {
   dir = dir.substr(0, dir.find_last_of('/') + 1);
   const char* mice[] = {"0,150", "200,150", "399,150"};
 
-  std::vector<double> floorMed, floorP90;
+  // The floor: a frame that only clears, on GL (P3D_FAST=0) and by default (on the CPU).
+  std::vector<double> floorMed, floorP90, cpuFloorMed, cpuFloorP90;
   for (int r = 0; r < runs; r++) {
-    Run f;
-    if (!runOnce(dir + "bench_floor", frames, "0,0", "1", f)) {
+    Run f, c;
+    if (!runOnce(dir + "bench_floor", frames, "0,0", "0", f) || !runOnce(dir + "bench_floor", frames, "0,0", "", c)) {
       std::fprintf(stderr, "bench_fast: bench_floor failed to run\n");
       return 1;
     }
-    floorMed.push_back(f.median);
-    floorP90.push_back(f.p90);
+    floorMed.push_back(f.median), floorP90.push_back(f.p90);
+    cpuFloorMed.push_back(c.median), cpuFloorP90.push_back(c.p90);
   }
-  std::printf("Headless 400x300, %d runs x %d frames each; floor (clear + finish only): median %.2f ms, p90 %.2f ms\n",
-              runs, frames, median(floorMed), median(floorP90));
-  std::printf("| sketch    | mouse   | mesh median | mesh p90 | fast median | fast p90 | mesh/fast | default median | startup mesh | startup fast |\n");
-  std::printf("|-----------|---------|-------------|----------|-------------|----------|-----------|----------------|--------------|--------------|\n");
+  std::printf("Headless 400x300, %d runs x %d frames each; floor (clear + finish only): GL median %.2f ms, p90 %.2f ms; "
+              "default (a CPU frame) median %.3f ms, p90 %.3f ms\n",
+              runs, frames, median(floorMed), median(floorP90), median(cpuFloorMed), median(cpuFloorP90));
+  std::printf("| sketch    | mouse   | goal ms | mesh median | mesh p90 | fast median | fast p90 | mesh/fast | ray-cast median | startup mesh | startup fast |\n");
+  std::printf("|-----------|---------|---------|-------------|----------|-------------|----------|-----------|-----------------|--------------|--------------|\n");
   for (const std::string& name : sketches)
     for (const char* mouse : mice) {
-      std::vector<double> mm, mp, ms, fm, fp, fs, dm;
+      std::vector<double> mm, mp, ms, fm, fp, fs, rm;
       for (int r = 0; r < runs; r++) {
-        Run mesh, fast, def;
-        if (!runOnce(dir + name, frames, mouse, "0", mesh) || !runOnce(dir + name, frames, mouse, "1", fast) ||
-            !runOnce(dir + name, frames, mouse, "", def)) {
+        Run mesh, fast, ray;
+        if (!runOnce(dir + name, frames, mouse, "0", mesh) || !runOnce(dir + name, frames, mouse, "", fast) ||
+            !runOnce(dir + name, frames, mouse, "1", ray)) {
           std::fprintf(stderr, "bench_fast: %s failed to run\n", name.c_str());
           return 1;
         }
         mm.push_back(mesh.median), mp.push_back(mesh.p90), ms.push_back(mesh.startup);
         fm.push_back(fast.median), fp.push_back(fast.p90), fs.push_back(fast.startup);
-        dm.push_back(def.median);
+        rm.push_back(ray.median);
       }
-      std::printf("| %-9s | %-7s | %11.2f | %8.2f | %11.2f | %8.2f | %9.2f | %14.2f | %12.1f | %12.1f |\n", name.c_str(),
-                  mouse, median(mm), median(mp), median(fm), median(fp), median(mm) / std::max(median(fm), 1e-9), median(dm),
-                  median(ms), median(fs));
+      const double goal = name == "shininess" ? 4.6 : name == "specular" ? 6.2 : name == "ambient" ? 0.6 : name == "emissive" ? 0.5 : 0.0;
+      char goalText[16] = "-";
+      if (goal > 0) std::snprintf(goalText, sizeof goalText, "%.1f", goal);
+      std::printf("| %-9s | %-7s | %7s | %11.2f | %8.2f | %11.2f | %8.2f | %9.1f | %15.2f | %12.1f | %12.1f |\n",
+                  name.c_str(), mouse, goalText, median(mm), median(mp), median(fm), median(fp),
+                  median(mm) / std::max(median(fm), 1e-9), median(rm), median(ms), median(fs));
     }
   return 0;
 }
