@@ -47,15 +47,32 @@ struct PixelRect {
 // test decides those), so no facet the rasteriser would draw is left out.
 class FrontFacets {
  public:
-  // `eye`: the eye in object space, or with `ortho` the direction toward it.
-  void select(const Mesh& mesh, glm::vec3 eye, bool ortho);
-  std::vector<uint32_t> vertices;   // mesh vertex ids, in the order the vertex pass runs them
-  std::vector<uint32_t> triangles;  // 3 indices into `vertices` a facet, the mesh's winding
+  struct Selection {
+    std::vector<uint32_t> vertices;   // mesh vertex ids, in the order the vertex pass runs them
+    std::vector<uint32_t> triangles;  // 3 indices into `vertices` a facet, the mesh's winding
+  };
+  // `eye`: the eye in object space, or with `ortho` the direction toward it. Valid until the
+  // next call. The last few answers are kept: a still scene asks the same every frame.
+  const Selection& select(const Mesh& mesh, glm::vec3 eye, bool ortho);
 
  private:
-  uint64_t key_ = ~uint64_t(0);
-  std::vector<glm::vec4> planes_;  // per facet: outward unit normal, and its distance (w)
-  std::vector<uint32_t> slot_;     // per mesh vertex: its index in `vertices`, or ~0
+  static constexpr size_t kKept = 8;
+  struct Planes {  // per facet of a mesh: outward unit normal, and its distance (w)
+    uint64_t mesh = 0;
+    long lastUse = 0;
+    std::vector<glm::vec4> planes;
+  };
+  struct Answer {
+    uint64_t mesh = 0;
+    glm::vec3 eye{0};
+    bool ortho = false;
+    long lastUse = 0;
+    Selection selection;
+  };
+  std::vector<Planes> planes_;
+  std::vector<Answer> answers_;
+  std::vector<uint32_t> slot_;  // per mesh vertex: its index in `vertices`, or ~0 (scratch)
+  long clock_ = 0;
 };
 
 class CpuRaster {

@@ -340,13 +340,14 @@ class GLRenderer final : public Renderer {
     // Only the facets that can face the eye, and their vertices (about half).
     const glm::mat4 toObject = glm::inverse(dc.modelview);
     const bool ortho = dc.projection[2][3] == 0.0f;
-    front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
+    const FrontFacets::Selection& facing =
+        front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
     PixelRect rect;
-    if (!fast_.vertexPass(dc, pass_, &front_.vertices)) return false;
+    if (!fast_.vertexPass(dc, pass_, &facing.vertices)) return false;
     if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
     for (const PixelRect& r : rects_)
       if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
-    cpu_.drawConvex(pass_, front_.triangles, rect);
+    cpu_.drawConvex(pass_, facing.triangles, rect);
     rects_.push_back(rect);
     recorded_.push_back(dc);
     if (newMesh) meshesInFrame_.push_back(dc.mesh);

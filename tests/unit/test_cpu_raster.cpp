@@ -167,8 +167,8 @@ TEST(CpuRaster, BadNumbersNeverBecomeNaNPixels) {
 TEST(FrontFacets, KeepsEveryFacetThatFacesTheEye) {
   const p3d::Mesh& mesh = p3d::sphereMesh(40, 40);
   for (glm::vec3 eye : {glm::vec3(0, 0, 4), glm::vec3(1.5f, -2, 1.2f), glm::vec3(0, 1.05f, 0)}) {
-    p3d::FrontFacets front;
-    front.select(mesh, eye, false);
+    p3d::FrontFacets facets;
+    const p3d::FrontFacets::Selection& front = facets.select(mesh, eye, false);
     std::vector<bool> kept(mesh.triangles.size() / 3, false);
     // Which mesh facets were kept: match the kept triangles' vertex ids back.
     std::vector<std::array<uint32_t, 3>> keptIds;
