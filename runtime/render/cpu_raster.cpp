@@ -127,8 +127,10 @@ const FrontFacets::Selection& FrontFacets::select(const Mesh& mesh, glm::vec3 ey
   a.mesh = mesh.key, a.eye = eye, a.ortho = ortho, a.lastUse = clock_;
   std::vector<uint32_t>& vertices = a.selection.vertices;
   std::vector<uint32_t>& triangles = a.selection.triangles;
+  std::vector<uint32_t>& meshTriangles = a.selection.meshTriangles;
   vertices.clear();
   triangles.clear();
+  meshTriangles.clear();
   if (slot_.size() < nv) slot_.assign(nv, ~0u);
   // Keep a facet when the sine of the view ray's elevation above its plane is over -0.25:
   // dot(n, eye) - d > -0.25 |eye - corner|, with |eye| + 1 >= |eye - corner| (the mesh lies in
@@ -144,6 +146,7 @@ const FrontFacets::Selection& FrontFacets::select(const Mesh& mesh, glm::vec3 ey
       const uint32_t v = mesh.triangles[3 * t + size_t(k)];
       if (slot_[v] == ~0u) slot_[v] = uint32_t(vertices.size()), vertices.push_back(v);
       triangles.push_back(slot_[v]);
+      meshTriangles.push_back(v);
     }
   }
   for (uint32_t v : vertices) slot_[v] = ~0u;  // clean for the next call

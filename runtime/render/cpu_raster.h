@@ -50,6 +50,7 @@ class FrontFacets {
   struct Selection {
     std::vector<uint32_t> vertices;   // mesh vertex ids, in the order the vertex pass runs them
     std::vector<uint32_t> triangles;  // 3 indices into `vertices` a facet, the mesh's winding
+    std::vector<uint32_t> meshTriangles;  // the same facets by mesh vertex id
   };
   // `eye`: the eye in object space, or with `ortho` the direction toward it. Valid until the
   // next call. The last few answers are kept: a still scene asks the same every frame.

@@ -314,6 +314,7 @@ class GLRenderer final : public Renderer {
   // Auto takes every frame it can. A frame past this many facets goes to GL all the same:
   // the CPU's buffers grow with it.
   static constexpr long kCpuTriangleBudget = 2000000;
+  static constexpr size_t kListSkips = 4096;
 
   void forgetRecording() {
     recorded_.clear();
@@ -342,12 +343,16 @@ class GLRenderer final : public Renderer {
     const bool ortho = dc.projection[2][3] == 0.0f;
     const FrontFacets::Selection& facing =
         front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
+    // The vertex pass over just those vertices, or over all of them: on llvmpipe a draw of
+    // listed vertices costs ~0.13 ms more than one of a range (and ~30 ns a vertex either
+    // way), so the list pays only when it skips more than ~4000 vertices.
+    const bool listed = size_t(dc.mesh->vertexCount()) > facing.vertices.size() + kListSkips;
     PixelRect rect;
-    if (!fast_.vertexPass(dc, pass_, &facing.vertices)) return false;
+    if (!fast_.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
     if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
     for (const PixelRect& r : rects_)
       if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
-    cpu_.drawConvex(pass_, facing.triangles, rect);
+    cpu_.drawConvex(pass_, listed ? facing.triangles : facing.meshTriangles, rect);
     rects_.push_back(rect);
     recorded_.push_back(dc);
     if (newMesh) meshesInFrame_.push_back(dc.mesh);

@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
     cpuFloorMed.push_back(c.median), cpuFloorP90.push_back(c.p90);
   }
   std::printf("Headless 400x300, %d runs x %d frames each; floor (clear + finish only): GL median %.2f ms, p90 %.2f ms; "
-              "default (a CPU frame) median %.3f ms, p90 %.3f ms\n",
-              runs, frames, median(floorMed), median(floorP90), median(cpuFloorMed), median(cpuFloorP90));
+              "default (a CPU frame) median %.1f us, p90 %.1f us\n",
+              runs, frames, median(floorMed), median(floorP90), 1000 * median(cpuFloorMed), 1000 * median(cpuFloorP90));
   std::printf("| sketch    | mouse   | goal ms | mesh median | mesh p90 | fast median | fast p90 | mesh/fast | ray-cast median | startup mesh | startup fast |\n");
   std::printf("|-----------|---------|---------|-------------|----------|-------------|----------|-----------|-----------------|--------------|--------------|\n");
   for (const std::string& name : sketches)
