@@ -353,6 +353,30 @@ struct SphereRaycaster::Impl {
     return lighting.emplace(key, p).first->second;
   }
 
+  // The vertex pass into `buffer`: every vertex of the mesh, or the listed ones in that order
+  // (transform feedback keeps the order of the points drawn).
+  void feedback(const DrawCall& dc, RayMesh& rm, GLuint buffer, const std::vector<uint32_t>* ids) {
+    const VertexPass& vp = vertexProgram(dc);
+    glUseProgram(vp.program.id);
+    vp.program.setCommon(dc);
+    glUniform2f(vp.viewport, float(w), float(h));
+    glBindVertexArray(rm.vao);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    glBeginTransformFeedback(GL_POINTS);
+    if (ids) {
+      if (!readBackIds) glGenBuffers(1, &readBackIds);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, readBackIds);  // (into this VAO: the pass's own)
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(ids->size() * 4), ids->data(), GL_STREAM_DRAW);
+      glDrawElements(GL_POINTS, GLsizei(ids->size()), GL_UNSIGNED_INT, nullptr);
+    } else {
+      glDrawArrays(GL_POINTS, 0, rm.vertices);
+    }
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindVertexArray(0);
+  }
+
   // `exact`: the variant that walks every sample to its facet (the rim ring); else the one
   // that looks only at the centre's facet and its three neighbours (the inner polygon).
   const RayProgram& caster(const DrawCall& dc, bool exact) {
@@ -433,7 +457,6 @@ bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& ou
   Impl& s = *impl_;
   if (!dc.mesh || dc.mesh->sphereU < 3) return false;
   RayMesh& rm = s.mesh(*dc.mesh);
-  const Impl::VertexPass& vp = s.vertexProgram(dc);
   const size_t count = ids ? ids->size() : size_t(rm.vertices);
   if (count == 0) return out.clear(), true;
   const size_t bytes = count * sizeof(PassVertex);
@@ -443,24 +466,7 @@ bool SphereRaycaster::vertexPass(const DrawCall& dc, std::vector<PassVertex>& ou
     glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(bytes), nullptr, GL_STREAM_READ);
     s.readBackBytes = bytes;
   }
-  glUseProgram(vp.program.id);
-  vp.program.setCommon(dc);
-  glUniform2f(vp.viewport, float(s.w), float(s.h));
-  glBindVertexArray(rm.vao);
-  glEnable(GL_RASTERIZER_DISCARD);
-  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, s.readBack);
-  glBeginTransformFeedback(GL_POINTS);
-  if (ids) {  // points in the order of the ids: transform feedback keeps that order
-    if (!s.readBackIds) glGenBuffers(1, &s.readBackIds);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.readBackIds);  // (into this VAO, the pass's own)
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(count * 4), ids->data(), GL_STREAM_DRAW);
-    glDrawElements(GL_POINTS, GLsizei(count), GL_UNSIGNED_INT, nullptr);
-  } else {
-    glDrawArrays(GL_POINTS, 0, rm.vertices);
-  }
-  glEndTransformFeedback();
-  glDisable(GL_RASTERIZER_DISCARD);
-  glBindVertexArray(0);
+  s.feedback(dc, rm, s.readBack, ids);
   out.resize(count);
   // llvmpipe runs the vertex stage within the draw call: the read-back waits for no pixels.
   glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(bytes), out.data());
@@ -494,18 +500,8 @@ bool SphereRaycaster::draw(const DrawCall& dc, FrameCounters& counters) {
   if (drawInFrame_ >= kMaxColourBuffers) return false;  // bounded memory: the mesh draws the rest
   // Every vertex through the mesh path's own vertex shader; its colour and clip position kept.
   ColourBuffer& cb = s.colourBuffer(drawInFrame_++, size_t(rm.vertices) * 32);
-  const Impl::VertexPass& vp = s.vertexProgram(dc);
-  glUseProgram(vp.program.id);
-  vp.program.setCommon(dc);
-  glUniform2f(vp.viewport, float(s.w), float(s.h));
-  glBindVertexArray(rm.vao);
-  glEnable(GL_RASTERIZER_DISCARD);
-  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, cb.buffer);
-  glBeginTransformFeedback(GL_POINTS);
-  glDrawArrays(GL_POINTS, 0, rm.vertices);
-  glEndTransformFeedback();
+  s.feedback(dc, rm, cb.buffer, nullptr);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
-  glDisable(GL_RASTERIZER_DISCARD);
 
   // The proxy (core/silhouette.h): a 32-gon around the outline and, where the cheap variant is
   // exact, one inside it. The cheap variant takes, for the centre and each sample, the facet

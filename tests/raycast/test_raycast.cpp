@@ -102,6 +102,17 @@ bool insideBoth(const Img& a, const Img& b, int x, int y) {
   return true;
 }
 
+// The largest channel difference of pixel (x, y) of two float frames, in 8-bit levels, each
+// value clamped to [0, 1] as a colour buffer clamps it.
+double levelsApart(const p3d::FloatImage& a, const p3d::FloatImage& b, int x, int y) {
+  const size_t i = (size_t(y) * size_t(a.width) + size_t(x)) * 3;
+  double e = 0;
+  for (int ch = 0; ch < 3; ch++)
+    e = std::max(e, 255.0 * std::fabs(double(std::clamp(a.rgb[i + size_t(ch)], 0.0f, 1.0f)) -
+                                      double(std::clamp(b.rgb[i + size_t(ch)], 0.0f, 1.0f))));
+  return e;
+}
+
 // raycast_scenes' frames, one way ("fast", "mesh", ...), as files named way-NNNN.ext.
 bool renderScenes(const char* way, const std::string& env, const char* ext) {
   const int frames = 2 * raycast::kConfigCount;
@@ -255,11 +266,7 @@ TEST(RaycastFloat, InteriorWithinHalfALevelBeforeRounding) {
     for (int y = 0; y < f.height; y++)
       for (int x = 0; x < f.width; x++) {
         if (!insideBoth(covF, covM, x, y)) continue;
-        const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 3;
-        double e = 0;
-        for (int ch = 0; ch < 3; ch++)
-          e = std::max(e, 255.0 * std::fabs(double(std::clamp(f.rgb[i + size_t(ch)], 0.0f, 1.0f)) -
-                                            double(std::clamp(m.rgb[i + size_t(ch)], 0.0f, 1.0f))));
+        const double e = levelsApart(f, m, x, y);
         interior++;
         within001 += e <= 0.01;
         within01 += e <= 0.1;
@@ -301,11 +308,7 @@ TEST(RaycastFloat, CpuFramesWithinHalfALevelBeforeRounding) {
     for (int y = 0; y < f.height; y++)
       for (int x = 0; x < f.width; x++) {
         if (!insideBoth(covC, covM, x, y)) continue;
-        const size_t i = (size_t(y) * size_t(f.width) + size_t(x)) * 3;
-        double e = 0;
-        for (int ch = 0; ch < 3; ch++)
-          e = std::max(e, 255.0 * std::fabs(double(std::clamp(f.rgb[i + size_t(ch)], 0.0f, 1.0f)) -
-                                            double(std::clamp(m.rgb[i + size_t(ch)], 0.0f, 1.0f))));
+        const double e = levelsApart(f, m, x, y);
         covered++;
         overHalf += e > 0.5;
         within001 += e <= 0.01;
