@@ -220,7 +220,7 @@ bool CpuRaster::bounds(const std::vector<PassVertex>& v, PixelRect& out) const {
 
 template <int S>
 long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<uint32_t>& triangles,
-                           const PixelRect& rect, int band0, int band1, std::vector<uint32_t>& touched_) {
+                           const PixelRect& rect, int band0, int band1, std::vector<uint32_t>& touched) {
   int minSx = kSub, maxSx = 0, minSy = kSub, maxSy = 0;
   for (int s = 0; s < S; s++)
     minSx = std::min(minSx, sx_[s]), maxSx = std::max(maxSx, sx_[s]), minSy = std::min(minSy, sy_[s]),
@@ -377,7 +377,7 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
           if (n > 0) {
             colour(N, col);
             const size_t i = rowBase + size_t(px);
-            if (count_[i] == 0) touched_.push_back(uint32_t(i));
+            if (count_[i] == 0) touched.push_back(uint32_t(i));
             count_[i] = uint8_t(count_[i] + n);
             float* sp = &sum_[i * 3];
             sp[0] += float(n) * col[0], sp[1] += float(n) * col[1], sp[2] += float(n) * col[2];

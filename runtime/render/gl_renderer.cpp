@@ -87,7 +87,7 @@ class GLRenderer final : public Renderer {
     // window shows their picture through a texture): P3D_FAST unset or =cpu; =0 never (the
     // mesh path), =1 never (the ray caster alone, for its tests).
     const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
-    cpuFrames_ = samples_ <= 4 &&
+    cpuFrames_ = (samples_ == 1 || samples_ == 4) &&  // the sample counts CpuRaster knows
                  (mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly);
     if (cpuFrames_) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
     return true;
