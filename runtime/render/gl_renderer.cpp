@@ -9,12 +9,14 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
 #include "../core/message.h"
+#include "cpu_raster.h"
 #include "gl_immediate.h"
 #include "gl_text.h"
 #include "../platform/window_map.h"
@@ -81,6 +83,13 @@ class GLRenderer final : public Renderer {
     if (!shaders_.init(error, platform_.name())) return false;
     immediate_.init(shaders_, counters, w, h);
     if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
+    // Frames of spheres on the CPU (cpu_raster.h), with the ray caster's vertex pass (a
+    // window shows their picture through a texture): P3D_FAST unset or =cpu; =0 never (the
+    // mesh path), =1 never (the ray caster alone, for its tests).
+    const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
+    cpuFrames_ = (samples_ == 1 || samples_ == 4) &&  // the sample counts CpuRaster knows
+                 (mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly);
+    if (cpuFrames_) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
     return true;
   }
 
@@ -125,10 +134,25 @@ class GLRenderer final : public Renderer {
     glDeleteFramebuffers(2, fbos);
     GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
     glDeleteRenderbuffers(3, rbs);
+    glDeleteFramebuffers(1, &cpuFbo_);
+    glDeleteTextures(1, &cpuTexture_);
+    cpuFbo_ = cpuTexture_ = 0;
     drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
+    if (cpuFrames_) {  // recorded: drawn on the CPU while the frame allows
+      cpuPending_ = true;
+      cpuCleared_ = false;
+      beginColour_ = color;
+      forgetRecording();
+      if (clearColor) clear(color);
+      return;
+    }
+    beginGlFrame(clearColor, color);
+  }
+
+  void beginGlFrame(bool clearColor, glm::vec4 color) {
     // PGraphicsOpenGL.setGLSettings: depth test LEQUAL, BLEND, front faces clockwise on screen
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -148,16 +172,29 @@ class GLRenderer final : public Renderer {
       clear(color);
     } else {
       glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      if (pictureOnCpu_) uploadCpuPicture();  // the last frame was drawn on the CPU
     }
+    pictureOnCpu_ = false;
   }
 
   void clear(glm::vec4 c) override {
+    if (cpuPending_) {
+      cpuCleared_ = true;
+      clearColour_ = c;
+      forgetRecording();  // a clear hides everything before it
+      cpu_.clear(c);
+      return;
+    }
     immediate_.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void draw(const DrawCall& dc) override {
+    if (cpuPending_) {
+      if (cpuCleared_ && drawOnCpu(dc)) return;
+      switchToGl();
+    }
     if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
       immediate_.add(dc);
       return;
@@ -190,6 +227,7 @@ class GLRenderer final : public Renderer {
   }
 
   void drawGlyphs(const GlyphBatch& batch) override {
+    if (cpuPending_) switchToGl();
     immediate_.flush();  // the shapes before this text go first
     counters.drawCalls++;
     counters.triangles += long(batch.vertices.size() / 15);
@@ -197,6 +235,10 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixels(Image& out) override {
+    if (cpuPicture()) {
+      cpu_.read(out);
+      return true;
+    }
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
@@ -204,6 +246,10 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixelsFloat(FloatImage& out) override {
+    if (cpuPicture()) {
+      cpu_.readFloat(out);
+      return true;
+    }
     out.width = w_;
     out.height = h_;
     out.rgb.resize(size_t(w_) * h_ * 3);
@@ -211,28 +257,39 @@ class GLRenderer final : public Renderer {
   }
 
   void endFrame() override {
+    if (cpuPending_) {  // the whole frame was drawn on the CPU (or it drew nothing)
+      cpuPending_ = false;
+      if (cpuCleared_) pictureOnCpu_ = true;
+      if (platform_.isWindow()) present(pictureOnCpu_ ? cpuPictureFbo() : (resolve(), resolveFbo_));
+      return;
+    }
     immediate_.flush();
     if (platform_.isWindow()) {
       resolve();
-      int fw = 0, fh = 0;
-      platform_.framebufferSize(fw, fh);
-      // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
-      // mapping shares. Black bars; GL's rows count from the bottom.
-      Viewport v = fitViewport(w_, h_, fw, fh);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      if (v.w != fw || v.h != fh) {
-        glClearColor(0, 0, 0, 1);
-        glClear(GL_COLOR_BUFFER_BIT);
-      }
-      const int y0 = fh - (v.y + v.h);
-      glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
-                        (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
-      platform_.swap();
-      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+      present(resolveFbo_);
     } else {
       glFinish();  // llvmpipe renders at flush: finish so a frame's time is its real cost
     }
+  }
+
+  // The picture in framebuffer `from` to the window, and swap.
+  void present(GLuint from) {
+    int fw = 0, fh = 0;
+    platform_.framebufferSize(fw, fh);
+    // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
+    // mapping shares. Black bars; GL's rows count from the bottom.
+    Viewport v = fitViewport(w_, h_, fw, fh);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (v.w != fw || v.h != fh) {
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    const int y0 = fh - (v.y + v.h);
+    glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
+                      (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
+    platform_.swap();
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   }
 
   int samples() const override { return samples_; }
@@ -242,6 +299,124 @@ class GLRenderer final : public Renderer {
   }
 
  private:
+  // --- frames drawn on the CPU (cpu_raster.h) ---
+  // A frame is recorded from beginFrame(). While it is background() and spheres the CPU
+  // rasteriser takes (opaque, culled, Gouraud or unlit, apart on screen), they are drawn
+  // there and GL draws nothing. The first call it does not take switches the frame to GL:
+  // the frame so far is replayed (the clear and the recorded draws, through the GL path),
+  // so a frame is always wholly one or the other. The picture then lives on the CPU until a
+  // frame draws in GL without clearing first: it is copied into GL's buffer (each pixel's
+  // resolved colour into all its samples).
+  // On llvmpipe the GL path costs about 1 us per front triangle and a fixed ~0.3 ms a frame
+  // (the multisampled buffers' clear and resolve), the ray caster ~60 ns per covered pixel;
+  // the CPU path ~50 ns per front facet and ~35 ns per vertex for the vertex pass, on two
+  // threads, and was faster in every chapter sketch at every detail (README "Speed"), so
+  // Auto takes every frame it can. A frame past this many facets goes to GL all the same:
+  // the CPU's buffers grow with it.
+  static constexpr long kCpuTriangleBudget = 2000000;
+  static constexpr size_t kListSkips = 4096;
+
+  void forgetRecording() {
+    recorded_.clear();
+    meshesInFrame_.clear();
+    rects_.clear();
+    cpuTriangles_ = 0;
+  }
+
+  bool cpuPicture() const { return cpuPending_ ? cpuCleared_ || pictureOnCpu_ : pictureOnCpu_; }
+
+  bool drawOnCpu(const DrawCall& dc) {
+    const Material& m = dc.material;
+    if (dc.immediate || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
+        !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod != ShadingMethod::Gouraud))
+      return false;
+    // The replay needs the recorded meshes alive. The sphere cache (core/mesh.h) keeps the
+    // kMeshCacheSize most recently used and builds a new detail before draw() sees it: with
+    // at most kMeshCacheSize - 1 of the frame's own in it, what it dropped for the newcomer
+    // was none of them. So a frame holds that many different meshes at most.
+    const bool newMesh = std::find(meshesInFrame_.begin(), meshesInFrame_.end(), dc.mesh) == meshesInFrame_.end();
+    if (newMesh && meshesInFrame_.size() + 1 >= kMeshCacheSize) return false;
+    const long front = dc.mesh->triangleCount() / 2;
+    if (cpuTriangles_ + front > kCpuTriangleBudget) return false;
+    // Only the facets that can face the eye, and their vertices (about half).
+    const glm::mat4 toObject = glm::inverse(dc.modelview);
+    const bool ortho = dc.projection[2][3] == 0.0f;
+    const FrontFacets::Selection& facing =
+        front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
+    // The vertex pass over just those vertices, or over all of them: on llvmpipe a draw of
+    // listed vertices costs ~0.13 ms more than one of a range (and ~30 ns a vertex either
+    // way), so the list pays only when it skips more than ~4000 vertices.
+    const bool listed = size_t(dc.mesh->vertexCount()) > facing.vertices.size() + kListSkips;
+    PixelRect rect;
+    if (!fast_.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
+    if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
+    for (const PixelRect& r : rects_)
+      if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
+    cpu_.drawConvex(pass_, listed ? facing.triangles : facing.meshTriangles, rect);
+    rects_.push_back(rect);
+    recorded_.push_back(dc);
+    if (newMesh) meshesInFrame_.push_back(dc.mesh);
+    cpuTriangles_ += front;
+    counters.drawCalls++;
+    counters.cpuSpheres++;
+    return true;
+  }
+
+  // The frame so far through GL: what the CPU drew is drawn again there.
+  void switchToGl() {
+    cpuPending_ = false;
+    counters = {};
+    if (cpuCleared_) pictureOnCpu_ = false;  // the clear replaces the last picture anyway
+    beginGlFrame(false, beginColour_);  // (a later clear covers the colour)
+    if (cpuCleared_) clear(clearColour_);
+    std::vector<DrawCall> replay;
+    replay.swap(recorded_);
+    for (const DrawCall& dc : replay) draw(dc);
+  }
+
+  // The CPU's picture in a single-sample framebuffer of its own (a texture), for the window
+  // or for a GL frame drawn over it.
+  GLuint cpuPictureFbo() {
+    const bool f = colourFormat_ == GL_RGBA32F;
+    if (!cpuFbo_) {
+      glGenTextures(1, &cpuTexture_);
+      glBindTexture(GL_TEXTURE_2D, cpuTexture_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+      glGenFramebuffers(1, &cpuFbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, cpuFbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cpuTexture_, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    }
+    glBindTexture(GL_TEXTURE_2D, cpuTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w_, h_, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
+                    f ? static_cast<const void*>(cpu_.glRowsFloat()) : static_cast<const void*>(cpu_.glRows8()));
+    return cpuFbo_;
+  }
+
+  // The CPU's picture into GL's draw buffer: a single-sample blit into a multisampled
+  // buffer replicates each pixel into its samples.
+  void uploadCpuPicture() {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cpuPictureFbo());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  }
+
+  GLuint cpuFbo_ = 0, cpuTexture_ = 0;
+  bool cpuFrames_ = false;     // P3D_FAST lets it
+  bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
+  bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)
+  bool pictureOnCpu_ = false;  // the current picture is the CPU's (GL's buffers are stale)
+  glm::vec4 beginColour_{0}, clearColour_{0};
+  std::vector<DrawCall> recorded_;  // the draws since the clear (for the switch to GL)
+  std::vector<const Mesh*> meshesInFrame_;  // their meshes, each once
+  std::vector<PixelRect> rects_;    // their pixels
+  long cpuTriangles_ = 0;
+  FrontFacets front_;
+  std::vector<PassVertex> pass_;
+  CpuRaster cpu_;
+
   // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
   bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
     immediate_.flush();
