@@ -250,6 +250,11 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
     const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
     if (area >= 0) continue;
     if (py0 >= band0 || band0 == rect.y0) drawn++;  // counted once, in its first band
+    // The pixels the facet can touch, within the draw's rectangle (none: no setup).
+    const int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
+    const int px0 = int(std::max<int64_t>(rect.x0, -((maxSx - minX) >> 8)));
+    const int px1 = int(std::min<int64_t>(rect.x1 - 1, (maxX - minSx) >> 8));
+    if (px0 > px1 || py0 > py1) continue;
 
     // Edge k runs from corner k to corner k+1; the inside is to its right (clockwise), where
     //   E_k(Q) = dy (Qx - Xk) - dx (Qy - Yk) >= 0.
@@ -300,11 +305,6 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
     const float stepN[4] = {float(plane[0][0]), float(plane[1][0]), float(plane[2][0]), float(plane[3][0])};
     const glm::vec3 mean = (glm::vec3(P[0]->colour) + glm::vec3(P[1]->colour) + glm::vec3(P[2]->colour)) / 3.0f;
 
-    // The pixels the facet can touch, within the draw's rectangle.
-    const int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
-    const int px0 = int(std::max<int64_t>(rect.x0, -((maxSx - minX) >> 8)));
-    const int px1 = int(std::min<int64_t>(rect.x1 - 1, (maxX - minSx) >> 8));
-    if (px0 > px1 || py0 > py1) continue;
     double invStep[3];
     // A facet a few pixels wide is tested pixel by pixel: no spans (and no divisions).
     const bool narrow = px1 - px0 <= 3;

@@ -96,8 +96,6 @@ class CpuRaster {
   // The picture in GL's row order (bottom first): RGBA8, or RGBA floats with float colours.
   const uint32_t* glRows8() const { return picture8_.data(); }
   const float* glRowsFloat() const { return pictureF_.data(); }
-  int width() const { return w_; }
-  int height() const { return h_; }
 
  private:
   int w_ = 0, h_ = 0, samples_ = 1;

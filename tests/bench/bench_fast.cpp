@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     cpuFloorMed.push_back(c.median), cpuFloorP90.push_back(c.p90);
   }
   // (--stats prints frame times to 0.01 ms: a CPU frame that only clears reads 0.00.)
-  auto ms = [](double v) {
+  auto msText = [](double v) {
     char b[32];
     if (v < 0.01) std::snprintf(b, sizeof b, "< 0.01 ms");
     else std::snprintf(b, sizeof b, "%.2f ms", v);
@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
   };
   std::printf("Headless 400x300, %d runs x %d frames each; floor (clear + finish only): GL median %s, p90 %s; "
               "default (a CPU frame) median %s, p90 %s\n",
-              runs, frames, ms(median(floorMed)).c_str(), ms(median(floorP90)).c_str(), ms(median(cpuFloorMed)).c_str(),
-              ms(median(cpuFloorP90)).c_str());
+              runs, frames, msText(median(floorMed)).c_str(), msText(median(floorP90)).c_str(),
+              msText(median(cpuFloorMed)).c_str(), msText(median(cpuFloorP90)).c_str());
   std::printf("| sketch    | mouse   | goal ms | mesh median | mesh p90 | fast median | fast p90 | mesh/fast | ray-cast median | startup mesh | startup fast |\n");
   std::printf("|-----------|---------|---------|-------------|----------|-------------|----------|-----------|-----------------|--------------|--------------|\n");
   for (const std::string& name : sketches)

@@ -403,15 +403,13 @@ TEST(CpuFrames, FramesThatLeaveTheCpuAreTheMeshPaths) {
       EXPECT_TRUE(c.rgba == m.rgba) << "frame kind " << kind << ": left the CPU, so the mesh path's pixels";
       continue;
     }
-    int far = 0, worst = 0;
-    for (size_t i = 0; i < c.rgba.size(); i += 4)
-      for (int ch = 0; ch < 3; ch++) {
-        const int e = std::abs(int(c.rgba[i + size_t(ch)]) - int(m.rgba[i + size_t(ch)]));
-        worst = std::max(worst, e);
-        far += ch == 0 && e > 1;
-      }
+    int far = 0;
+    for (size_t i = 0; i < c.rgba.size(); i += 4) {
+      int e = 0;
+      for (int ch = 0; ch < 3; ch++) e = std::max(e, std::abs(int(c.rgba[i + size_t(ch)]) - int(m.rgba[i + size_t(ch)])));
+      far += e > 1;
+    }
     EXPECT_LE(far, kCpuRimOutliers) << "frame kind " << kind << ": " << far << " pixels differ by more than 1 level";
-    EXPECT_GT(worst, -1);
   }
   // Who drew the last frame of a run: kind 2 went to GL (the box), 6 and 9 stayed on the CPU.
   auto counters = [](int frames) { return run(P3D_CPU_FRAMES, "P3D_FAST=cpu", "--frames " + std::to_string(frames)); };
