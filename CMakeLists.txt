@@ -85,6 +85,9 @@ endif()
 find_package(Threads REQUIRED)
 target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
+# The C++ vertex pass must round as llvmpipe runs the GLSL (a product, then a sum): no
+# fused multiply-add, which GCC would otherwise form wherever the target has one.
+set_source_files_properties(runtime/render/cpu_vertex.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
 add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)

@@ -51,6 +51,8 @@ Mesh buildSphereMesh(int ures, int vres) {
     cz[i] = sinLUT(k);
   }
   std::vector<float> sx, sy, sz;  // ring vertices, ring 1 (near +y) first
+  const size_t ring = size_t(U) * size_t(V - 1);
+  sx.reserve(ring), sy.reserve(ring), sz.reserve(ring);
   const float angleStep = (float(kSinCosLength) * 0.5f) / float(V);
   float angle = angleStep;  // float32 running sum: it drifts for some V, as in Processing
   for (int m = 1; m < V; m++) {
@@ -70,12 +72,19 @@ Mesh buildSphereMesh(int ures, int vres) {
   mesh.closedConvex = true;
   mesh.sphereU = U;
   mesh.sphereV = V;
+  // Sizes known in advance (a 200x200 sphere grows these by far more copying than filling).
+  const size_t vertices = size_t(U + 1) * size_t(V - 1) + 2 * size_t(U);
+  mesh.positions.reserve(3 * vertices);
+  mesh.normals.reserve(3 * vertices);
+  mesh.triangles.reserve(3 * (2 * size_t(U) * size_t(V) + size_t(V)));
+  mesh.lines.reserve(2 * 3 * size_t(U) * size_t(V));
   auto add = [&](float x, float y, float z) {
-    mesh.positions.insert(mesh.positions.end(), {x, y, z});
-    mesh.normals.insert(mesh.normals.end(), {x, y, z});
+    for (std::vector<float>* v : {&mesh.positions, &mesh.normals}) v->push_back(x), v->push_back(y), v->push_back(z);
   };
-  auto tri = [&](int a, int b, int c) { mesh.triangles.insert(mesh.triangles.end(), {uint32_t(a), uint32_t(b), uint32_t(c)}); };
-  auto edge = [&](int a, int b) { mesh.lines.insert(mesh.lines.end(), {uint32_t(a), uint32_t(b)}); };
+  auto tri = [&](int a, int b, int c) {
+    mesh.triangles.push_back(uint32_t(a)), mesh.triangles.push_back(uint32_t(b)), mesh.triangles.push_back(uint32_t(c));
+  };
+  auto edge = [&](int a, int b) { mesh.lines.push_back(uint32_t(a)), mesh.lines.push_back(uint32_t(b)); };
 
   for (int i = 0; i < U; i++) add(0, 1, 0);  // U copies of the +y pole (one per texture u)
   int vertCount = U;

@@ -125,7 +125,11 @@ int main(int argc, char** argv) {
       notice(name + ": " + why + "; running headless");
     }
   }
-  if (headless && !openHeadless()) return 1;
+  // Headless with no backend named: the library is loaded and the context opened only when a
+  // frame first needs GL (frames of spheres are drawn on the CPU: gl_renderer.h), which
+  // saves such a sketch ~100 ms of start-up. A named backend is opened now.
+  const bool lazyContext = headless && headlessKind.empty();
+  if (headless && !lazyContext && !openHeadless()) return 1;
 
   long frames = opt.frames;
   if (headless && frames < 0) frames = events.empty() ? 60 : std::max(1L, events.back().frame);
@@ -142,33 +146,40 @@ int main(int argc, char** argv) {
   }
   c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
                  mousePressed, mouseReleased, mouseMoved, mouseDragged};
-  c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
-    // A context can fail late: the library loads but gives no context, or one too old for
-    // GL 3.3. Each failure falls back one step (window -> headless; OSMesa -> EGL when no
-    // backend was asked for), with one notice saying why; the last one is an error (exit 1).
-    std::string err;
-    auto tryOpen = [&]() -> std::unique_ptr<Renderer> {
-      if (!platform->open(w, h, name, err)) return nullptr;
-      return createGLRenderer(*platform, w, h, samples, err);
-    };
-    if (auto r = tryOpen()) return r;
+  // A context can fail late: the library loads but gives no context, or one too old for
+  // GL 3.3. Each failure falls back one step (window -> headless; OSMesa -> EGL when no
+  // backend was asked for), with one notice saying why; the last one is an error (exit 1).
+  // Every failure has been told when this returns nullptr (`err` is then empty).
+  auto openContext = [&](int w, int h, std::string& err) -> Platform* {
+    err.clear();
+    if (!platform && !openHeadless()) return nullptr;
+    auto tryOpen = [&]() { return platform->open(w, h, name, err) && loadGl(*platform, err); };
+    if (tryOpen()) return platform.get();
     if (platform->isWindow()) {
       notice(name + ": " + err + "; running headless");
       headless = true;
       platform.reset();
       if (!openHeadless()) return nullptr;
-      if (auto r = tryOpen()) return r;
+      if (tryOpen()) return platform.get();
     }
     if (headlessKind.empty() && platform->name() == "headless (OSMesa)") {
       std::string why;
       if (auto egl = createEglPlatform(why)) {
         notice(name + ": " + err + "; using EGL surfaceless");
         platform = std::move(egl);
-        if (auto r = tryOpen()) return r;
+        if (tryOpen()) return platform.get();
       }
     }
     notice(name + ": " + err);
+    err.clear();
     return nullptr;
+  };
+  c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
+    std::string err;
+    auto open = [&, w, h](std::string& e) { return openContext(w, h, e); };
+    auto r = createGLRenderer(open, lazyContext, w, h, samples, err);
+    if (!r && !err.empty()) notice(name + ": " + err);
+    return r;
   };
   double virtualMs = 0;  // headless clock: exactly 1000/frameRate per frame
   c.millisSource = [&]() -> int {
@@ -221,7 +232,7 @@ int main(int argc, char** argv) {
   for (long tick = 1; !failed; tick++) {
     Clock::time_point frameStart = Clock::now();
     queue.clear();
-    platform->poll(queue);
+    if (platform) platform->poll(queue);
     const size_t fromWindow = queue.size();
     saves.clear();
     while (nextEvent < events.size() && events[nextEvent].frame <= tick) {
@@ -237,7 +248,7 @@ int main(int argc, char** argv) {
       deliver(e);
       if (c.exitRequested) break;
     }
-    if (c.exitRequested || platform->closeRequested()) break;
+    if (c.exitRequested || (platform && platform->closeRequested())) break;
 
     // Processing always runs the first draw(), even after noLoop() in setup().
     bool drawNow = c.looping || c.redrawRequested || frameCount == 0;
@@ -293,7 +304,7 @@ int main(int argc, char** argv) {
   if (opt.counters && c.renderer)
     std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
                 lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
-                platform->name().c_str(),
+                platform ? platform->name().c_str() : "headless (no GL context opened)",
                 c.renderer->description().c_str());
   std::fflush(stdout);
   recorder.close();

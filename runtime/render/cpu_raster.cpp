@@ -132,6 +132,7 @@ const FrontFacets::Selection& FrontFacets::select(const Mesh& mesh, glm::vec3 ey
   triangles.clear();
   meshTriangles.clear();
   if (slot_.size() < nv) slot_.assign(nv, ~0u);
+  vertices.reserve(nv), triangles.reserve(3 * nt), meshTriangles.reserve(3 * nt);
   // Keep a facet when the sine of the view ray's elevation above its plane is over -0.25:
   // dot(n, eye) - d > -0.25 |eye - corner|, with |eye| + 1 >= |eye - corner| (the mesh lies in
   // the unit sphere) standing in for the distance (a few more kept, one dot product each).

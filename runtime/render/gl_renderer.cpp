@@ -17,6 +17,7 @@
 
 #include "../core/message.h"
 #include "cpu_raster.h"
+#include "cpu_vertex.h"
 #include "gl_immediate.h"
 #include "gl_text.h"
 #include "../platform/window_map.h"
@@ -40,60 +41,125 @@ void release(GpuMesh& m) {
   glDeleteVertexArrays(2, vaos);
 }
 
+// The GL objects that need a current context to exist (and to be destroyed).
+struct GlParts {
+  ShaderCache shaders;
+  GlText text;                 // text() (gl_text.cpp)
+  ImmediateDrawer immediate;   // after shaders: destroyed first
+  SphereRaycaster fast{SphereRaycaster::modeFromEnvironment()};
+};
+
+// llvmpipe's multisampling, assumed by CPU frames drawn before a context exists: at most 4
+// samples a pixel (2 and 3 round up to 4), at the standard positions (glGetMultisamplefv).
+constexpr int kLlvmpipeMaxSamples = 4;
+constexpr float kLlvmpipePositions[8] = {0.375f, 0.125f, 0.875f, 0.375f, 0.125f, 0.625f, 0.625f, 0.875f};
+
 class GLRenderer final : public Renderer {
  public:
-  GLRenderer(Platform& p) : platform_(p) {}
+  explicit GLRenderer(OpenContext open) : open_(std::move(open)) {}
   ~GLRenderer() override {
+    if (!gl_) return;  // no context was ever opened: no GL object exists
     for (auto& [k, m] : meshes_) release(m);
     freeTargets();
+    gl_.reset();
   }
 
-  bool init(int w, int h, int samples, std::string& error) {
+  bool init(int w, int h, int samples, bool lazy, std::string& error) {
     w_ = w;
     h_ = h;
-    GLint maxSamples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (samples > maxSamples) samples = maxSamples;
-    // Colour and depth/stencil cost 4 + 4 bytes per sample, the resolve buffer 4 per pixel.
-    // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
-    // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
-    const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
+    requestedSamples_ = samples;
     // P3D_FLOAT_TARGETS=1 (for tests): float colour buffers, so that read-backs (--out x.pfm)
     // show colours before they are rounded to 8 bits.
     const char* floats = std::getenv("P3D_FLOAT_TARGETS");
     colourFormat_ = floats && std::strcmp(floats, "1") == 0 ? GL_RGBA32F : GL_RGBA8;
-    const double colourBytes = colourFormat_ == GL_RGBA32F ? 16.0 : 4.0;
-    double mib = double(w) * h * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
-    if (samples > 1 && mib > kBufferBudgetMiB) {
-      warnOnce("size:samples", call + ": " + "multisampling would need at least " +
-                                   std::to_string(long(mib)) + " MB of buffers; drawing without it (as noSmooth())");
-      samples = 1;
+    // Frames of spheres on the CPU (cpu_raster.h), their vertices lit in C++ (cpu_vertex.h)
+    // unless P3D_VERTEX_PASS=gl (the GL shader's own pass, read back: the reference the C++
+    // one is tested against). P3D_FAST unset or =cpu: CPU frames; =0 never (the mesh path),
+    // =1 never (the ray caster alone, for its tests). A window shows their picture through
+    // a texture.
+    const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
+    const char* pass = std::getenv("P3D_VERTEX_PASS");
+    glVertexPass_ = pass && std::strcmp(pass, "gl") == 0;
+    cpuFrames_ = mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly;
+    if (lazy && cpuFrames_ && !glVertexPass_) {  // no context until a frame needs one
+      samples_ = affordableSamples(std::min(samples, kLlvmpipeMaxSamples));
+      multisampled_ = samples_ > 1;
+      if (multisampled_) samples_ = kLlvmpipeMaxSamples;
+      assumedSamples_ = samples_;
+      cpu_.init(w_, h_, samples_, kLlvmpipePositions, colourFormat_ == GL_RGBA32F);
+      return true;
     }
+    return openGl(error);
+  }
+
+  static constexpr double kBufferBudgetMiB = 1024;
+
+  // Colour and depth/stencil cost 4 + 4 bytes per sample, the resolve buffer 4 per pixel.
+  // Past the budget a huge size() would stall for a minute and then fail (llvmpipe
+  // allocates and clears it all), so such sizes draw single-sampled, as after noSmooth().
+  int affordableSamples(int samples) const {
+    const double colourBytes = colourFormat_ == GL_RGBA32F ? 16.0 : 4.0;
+    double mib = double(w_) * h_ * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
+    if (samples > 1 && mib > kBufferBudgetMiB) {
+      warnOnce("size:samples", sizeCall() + ": " + "multisampling would need at least " + std::to_string(long(mib)) +
+                                   " MB of buffers; drawing without it (as noSmooth())");
+      return 1;
+    }
+    return samples;
+  }
+  std::string sizeCall() const { return "size(" + std::to_string(w_) + ", " + std::to_string(h_) + ")"; }
+
+  // Opens the context (open_) and builds what GL needs; CPU frames drawn before it keep
+  // their picture (the next GL frame starts from it).
+  bool openGl(std::string& error) {
+    platform_ = open_(error);
+    if (!platform_) return false;
+    gl_ = std::make_unique<GlParts>();
+    int samples = requestedSamples_;
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples > maxSamples) samples = maxSamples;
+    samples = affordableSamples(samples);
+    const std::string call = sizeCall();
     if (!makeTargets(samples)) {
       freeTargets();
       if (samples == 1 || !makeTargets(1)) {
-        error = call + ": could not create a " + std::to_string(w) + "x" + std::to_string(h) +
+        error = call + ": could not create a " + std::to_string(w_) + "x" + std::to_string(h_) +
                 " framebuffer (out of memory, or larger than this OpenGL allows)";
         return false;
       }
       warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
                                    "x multisampled buffers; drawing without multisampling");
     }
-    shaders_.setFloatTargets(colourFormat_ == GL_RGBA32F);
-    if (!shaders_.init(error, platform_.name())) return false;
-    immediate_.init(shaders_, counters, w, h);
-    if (fast_.enabled()) fast_.init(w_, h_, samples_);  // with the draw framebuffer bound
-    // Frames of spheres on the CPU (cpu_raster.h), with the ray caster's vertex pass (a
-    // window shows their picture through a texture): P3D_FAST unset or =cpu; =0 never (the
-    // mesh path), =1 never (the ray caster alone, for its tests).
-    const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
-    cpuFrames_ = (samples_ == 1 || samples_ == 4) &&  // the sample counts CpuRaster knows
-                 (mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly);
-    if (cpuFrames_) cpu_.init(w_, h_, samples_, fast_.samplePositions(), colourFormat_ == GL_RGBA32F);
+    gl_->shaders.setFloatTargets(colourFormat_ == GL_RGBA32F);
+    if (!gl_->shaders.init(error, platform_->name())) return false;
+    gl_->immediate.init(gl_->shaders, counters, w_, h_);
+    SphereRaycaster& fast = gl_->fast;
+    fast.init(w_, h_, samples_);  // with the draw framebuffer bound (it reads the sample positions)
+    if (assumedSamples_) {
+      // CPU frames were drawn before the context existed, with llvmpipe's pattern assumed:
+      // where this GL differs they stop (the next GL frame starts from their picture).
+      const bool same = samples_ == assumedSamples_ &&
+                        (samples_ == 1 || std::equal(kLlvmpipePositions, kLlvmpipePositions + 8, fast.samplePositions()));
+      if (!same) cpuFrames_ = false;
+    } else {
+      cpuFrames_ = cpuFrames_ && (samples_ == 1 || samples_ == 4);  // the sample counts CpuRaster knows
+      if (cpuFrames_) cpu_.init(w_, h_, samples_, fast.samplePositions(), colourFormat_ == GL_RGBA32F);
+    }
     return true;
   }
 
-  static constexpr double kBufferBudgetMiB = 1024;
+  // A frame needs GL: open the context now if it is not open yet. Failing here ends the
+  // sketch: open_ has said why.
+  void needGl() {
+    if (gl_ && platform_) return;
+    std::string error;
+    if (!openGl(error)) {
+      if (!error.empty()) notice(error);  // the context opened, but its buffers could not be made
+      std::fflush(nullptr);
+      std::_Exit(1);
+    }
+  }
 
   // The draw target (multisampled when samples > 1) and the single-sample resolve target.
   bool makeTargets(int samples) {
@@ -153,11 +219,12 @@ class GLRenderer final : public Renderer {
   }
 
   void beginGlFrame(bool clearColor, glm::vec4 color) {
+    needGl();
     // PGraphicsOpenGL.setGLSettings: depth test LEQUAL, BLEND, front faces clockwise on screen
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     glViewport(0, 0, w_, h_);
-    text_.beginFrame();
+    gl_->text.beginFrame();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -166,8 +233,8 @@ class GLRenderer final : public Renderer {
     glFrontFace(GL_CW);
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
-    immediate_.beginFrame();
-    fast_.beginFrame();
+    gl_->immediate.beginFrame();
+    gl_->fast.beginFrame();
     if (clearColor) {
       clear(color);
     } else {
@@ -185,7 +252,8 @@ class GLRenderer final : public Renderer {
       cpu_.clear(c);
       return;
     }
-    immediate_.flush();
+    needGl();
+    gl_->immediate.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
@@ -195,17 +263,19 @@ class GLRenderer final : public Renderer {
       if (cpuCleared_ && drawOnCpu(dc)) return;
       switchToGl();
     }
+    needGl();
     if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
-      immediate_.add(dc);
+      gl_->immediate.add(dc);
       return;
     }
-    immediate_.flush();  // the shapes before this one go first
+    gl_->immediate.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
-    if (fast_.enabled() && fast_.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
+    SphereRaycaster& fast = gl_->fast;
+    if (fast.enabled() && fast.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
-      const Program& prog = shaders_.fill(dc);
+      const Program& prog = gl_->shaders.fill(dc);
       glUseProgram(prog.id);
       prog.setCommon(dc);
       if (dc.cullBackFaces) glEnable(GL_CULL_FACE), glCullFace(GL_BACK);
@@ -217,7 +287,7 @@ class GLRenderer final : public Renderer {
     if (m.hasStroke && dc.strokeMesh) {
       const GpuMesh& sm = upload(*dc.strokeMesh);
       if (sm.lineIndices > 0) {
-        const Program& prog = shaders_.line();
+        const Program& prog = gl_->shaders.line();
         glUseProgram(prog.id);
         prog.setLine(dc);
         glBindVertexArray(sm.lineVao);
@@ -228,10 +298,11 @@ class GLRenderer final : public Renderer {
 
   void drawGlyphs(const GlyphBatch& batch) override {
     if (cpuPending_) switchToGl();
-    immediate_.flush();  // the shapes before this text go first
+    needGl();
+    gl_->immediate.flush();  // the shapes before this text go first
     counters.drawCalls++;
     counters.triangles += long(batch.vertices.size() / 15);
-    text_.draw(batch);
+    gl_->text.draw(batch);
   }
 
   bool readPixels(Image& out) override {
@@ -239,6 +310,7 @@ class GLRenderer final : public Renderer {
       cpu_.read(out);
       return true;
     }
+    needGl();
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
@@ -250,6 +322,7 @@ class GLRenderer final : public Renderer {
       cpu_.readFloat(out);
       return true;
     }
+    needGl();
     out.width = w_;
     out.height = h_;
     out.rgb.resize(size_t(w_) * h_ * 3);
@@ -260,11 +333,12 @@ class GLRenderer final : public Renderer {
     if (cpuPending_) {  // the whole frame was drawn on the CPU (or it drew nothing)
       cpuPending_ = false;
       if (cpuCleared_) pictureOnCpu_ = true;
-      if (platform_.isWindow()) present(pictureOnCpu_ ? cpuPictureFbo() : (resolve(), resolveFbo_));
+      if (platform_ && platform_->isWindow()) present(pictureOnCpu_ ? cpuPictureFbo() : (resolve(), resolveFbo_));
       return;
     }
-    immediate_.flush();
-    if (platform_.isWindow()) {
+    needGl();
+    gl_->immediate.flush();
+    if (platform_->isWindow()) {
       resolve();
       present(resolveFbo_);
     } else {
@@ -275,7 +349,7 @@ class GLRenderer final : public Renderer {
   // The picture in framebuffer `from` to the window, and swap.
   void present(GLuint from) {
     int fw = 0, fh = 0;
-    platform_.framebufferSize(fw, fh);
+    platform_->framebufferSize(fw, fh);
     // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
     // mapping shares. Black bars; GL's rows count from the bottom.
     Viewport v = fitViewport(w_, h_, fw, fh);
@@ -288,12 +362,13 @@ class GLRenderer final : public Renderer {
     const int y0 = fh - (v.y + v.h);
     glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
                       (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
-    platform_.swap();
+    platform_->swap();
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   }
 
   int samples() const override { return samples_; }
   std::string description() const override {
+    if (!gl_) return "the CPU alone (no GL context opened: every frame was drawn on the CPU), " + std::to_string(samples_) + "x MSAA";
     const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     return std::string(r ? r : "unknown GL") + ", " + std::to_string(samples_) + "x MSAA";
   }
@@ -343,12 +418,18 @@ class GLRenderer final : public Renderer {
     const bool ortho = dc.projection[2][3] == 0.0f;
     const FrontFacets::Selection& facing =
         front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
-    // The vertex pass over just those vertices, or over all of them: on llvmpipe a draw of
-    // listed vertices costs ~0.13 ms more than one of a range (and ~30 ns a vertex either
-    // way), so the list pays only when it skips more than ~4000 vertices.
-    const bool listed = size_t(dc.mesh->vertexCount()) > facing.vertices.size() + kListSkips;
+    // The vertex pass over just those vertices (cpu_vertex.h). GL's own pass (the reference,
+    // P3D_VERTEX_PASS=gl) over all of them unless the list skips more than ~4000: on
+    // llvmpipe a draw of listed vertices costs ~0.13 ms more than one of a range (and ~30 ns
+    // a vertex either way).
+    const bool listed = !glVertexPass_ || size_t(dc.mesh->vertexCount()) > facing.vertices.size() + kListSkips;
     PixelRect rect;
-    if (!fast_.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
+    if (glVertexPass_) {
+      if (!gl_->fast.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
+    } else {
+      if (!cpuVertexPassTakes(dc)) return false;
+      cpuVertexPass(dc, w_, h_, &facing.vertices, pass_);
+    }
     if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
     for (const PixelRect& r : rects_)
       if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
@@ -419,7 +500,7 @@ class GLRenderer final : public Renderer {
 
   // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
   bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
-    immediate_.flush();
+    gl_->immediate.flush();
     resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     const size_t row = size_t(w_) * pixelBytes;
@@ -492,7 +573,12 @@ class GLRenderer final : public Renderer {
     return meshes_.emplace(mesh.key, g).first->second;
   }
 
-  Platform& platform_;
+  OpenContext open_;
+  Platform* platform_ = nullptr;  // the context's, once opened
+  std::unique_ptr<GlParts> gl_;   // exists once the context does
+  int requestedSamples_ = 1;
+  int assumedSamples_ = 0;        // CPU frames before the context: the samples assumed (else 0)
+  bool glVertexPass_ = false;     // P3D_VERTEX_PASS=gl
   int w_ = 0, h_ = 0;
   GLint samples_ = 1;
   bool multisampled_ = false;
@@ -500,28 +586,28 @@ class GLRenderer final : public Renderer {
   GLuint drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0, resolveFbo_ = 0, resolveColor_ = 0;
   std::unordered_map<uint64_t, GpuMesh> meshes_;
   long useClock_ = 0;
-  ShaderCache shaders_;
-  GlText text_;  // text() (gl_text.cpp)
-  ImmediateDrawer immediate_;  // after shaders_: destroyed first, while the context is current
-  SphereRaycaster fast_{SphereRaycaster::modeFromEnvironment()};
 };
 
 }  // namespace
 
-std::unique_ptr<Renderer> createGLRenderer(Platform& platform, int width, int height, int samples,
-                                           std::string& error) {
+bool loadGl(Platform& platform, std::string& error) {
   int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(platform.procAddress()));
   if (!version) {
     error = "could not load the OpenGL functions";
-    return nullptr;
+    return false;
   }
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
     error = "OpenGL 3.3 is needed, the context has " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
             std::to_string(GLAD_VERSION_MINOR(version));
-    return nullptr;
+    return false;
   }
-  auto r = std::make_unique<GLRenderer>(platform);
-  if (!r->init(width, height, samples, error)) return nullptr;
+  return true;
+}
+
+std::unique_ptr<Renderer> createGLRenderer(OpenContext open, bool lazy, int width, int height, int samples,
+                                           std::string& error) {
+  auto r = std::make_unique<GLRenderer>(std::move(open));
+  if (!r->init(width, height, samples, lazy, error)) return nullptr;
   return r;
 }
 

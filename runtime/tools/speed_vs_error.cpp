@@ -181,11 +181,10 @@ int main(int argc, char** argv) {
   c.sketchName = "speed-vs-error";
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
     std::string err;
-    if (!platform->open(w, h, "speed-vs-error", err)) {
-      notice("speed-vs-error: " + err);
-      return nullptr;
-    }
-    auto r = createGLRenderer(*platform, w, h, samples, err);
+    auto open = [&, w, h](std::string& e) -> Platform* {
+      return platform->open(w, h, "speed-vs-error", e) && loadGl(*platform, e) ? platform.get() : nullptr;
+    };
+    auto r = createGLRenderer(open, false, w, h, samples, err);  // it times the GL paths: opened now
     if (!r) notice("speed-vs-error: " + err);
     return r;
   };

@@ -110,9 +110,20 @@ for s in ambient specular shininess emissive; do
 done
 out=$(env "$egl_env" "$bin/emissive" --backend egl --frames 1 --counters --out e.png 2>/dev/null)
 check "--backend egl really uses EGL" 'grep -q "backend=\"headless (EGL surfaceless)\"" <<<"$out"'
-err=$(env "$egl_env" P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
+env "$egl_env" P3D_FAST=0 P3D_BACKEND=egl "$bin/emissive" --frames 2 --mouse 300,100 --out egl-mesh-emissive.png 2>/dev/null
+# Frames of spheres are drawn on the CPU, lit in C++: a headless run with no backend named
+# opens no GL context for them, so it needs neither library, and its pixels are the ones a
+# run with a context draws. A frame that does need GL then ends the sketch with the reason.
+out=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 2 --mouse 300,100 --counters --out nogl.png 2>err.txt); rc=$?
+check "frames of spheres need no GL library: exit 0, the picture of a run with OSMesa" '[ $rc -eq 0 ] && cmp -s nogl.png os-emissive.png && [ -z "$(grep -v ": wrote " err.txt)" ]'
+check "... and the counters say no context was opened" 'grep -q "cpu_spheres=1 backend=\"headless (no GL context opened)\"" <<<"$out"'
+err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/api_tour" --headless --frames 3 --out nogl-tour.png 2>&1 >/dev/null); rc=$?
+check "a frame that needs GL with neither library: exit 1 and the reason, no picture" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e nogl-tour.png ]'
+# The fallbacks below run the mesh path (P3D_FAST=0), which needs GL from the first frame:
+# a headless frame of spheres is drawn on the CPU and opens no context (checked after them).
+err=$(env "$egl_env" P3D_FAST=0 P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
 check "without libOSMesa the default falls back to EGL with one notice" '[ $rc -eq 0 ] && [ -s fb.png ] && [ "$(grep -c "using EGL surfaceless" <<<"$err")" -eq 1 ]'
-err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_FAST=0 P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
 check "with neither library: exit 1 and a message, no crash" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e none.png ]'
 err=$(P3D_OSMESA_LIBRARY=/no "$bin/emissive" --backend osmesa --frames 1 2>&1 >/dev/null); rc=$?
 check "--backend osmesa without the library: exit 1 naming it" '[ $rc -eq 1 ] && grep -q "OSMesa backend is not available" <<<"$err"'
@@ -131,10 +142,10 @@ if [ -n "$fake" ]; then
       noprocs) echo "could not load the OpenGL functions";; oldgl) echo "OpenGL 3.3 is needed, the context has 2.1";; esac)
     err=$(FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --backend osmesa --frames 1 --out "ctx-$m.png" 2>&1 >/dev/null); rc=$?
     check "--backend osmesa, $m: exit 1, one message ($msg), no picture" '[ $rc -eq 1 ] && [ "$(grep -cF "$msg" <<<"$err")" -eq 1 ] && [ ! -e ctx-$m.png ]'
-    err=$(env "$egl_env" FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
-    check "default backend, $m: falls back to EGL with one notice, same picture" '[ $rc -eq 0 ] && [ "$(grep -cF "$msg; using EGL surfaceless" <<<"$err")" -eq 1 ] && cmp -s ctxfb-$m.png egl-emissive.png'
+    err=$(env "$egl_env" P3D_FAST=0 FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
+    check "default backend, $m: falls back to EGL with one notice, same picture" '[ $rc -eq 0 ] && [ "$(grep -cF "$msg; using EGL surfaceless" <<<"$err")" -eq 1 ] && cmp -s ctxfb-$m.png egl-mesh-emissive.png'
   done
-  err=$(FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
+  err=$(P3D_FAST=0 FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
   check "no context anywhere: exit 1 naming the OSMesa failure, no picture" '[ $rc -eq 1 ] && grep -qF "OSMesa could not create a GL 3.3 core context" <<<"$err" && [ ! -e none2.png ]'
 fi
 
@@ -186,11 +197,11 @@ check "program cache: an unusable directory only means compiling (silent, same p
 
 # Two backends (different builds of llvmpipe that refuse each other's binaries) keep their own
 # files: alternating them rewrites nothing.
-P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
+P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
 before=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}')
 sleep 0.05
-env "$egl_env" P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
-P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
+env "$egl_env" P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
+P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
 after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}' | grep -F -x -f <(echo "$before") | sort)
 check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
 mkdir -p "$tmp/pc-full"

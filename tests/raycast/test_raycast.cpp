@@ -323,6 +323,43 @@ TEST(RaycastFloat, CpuFramesWithinHalfALevelBeforeRounding) {
               covered, raycast::kConfigCount, 100.0 * double(within001) / double(covered), overHalf, worst);
 }
 
+// The C++ vertex pass (render/cpu_vertex.h: what CPU frames use, so that they need no GL
+// context) against the GL shader's own pass (P3D_VERTEX_PASS=gl: p3d_light.vert run by
+// llvmpipe, read back by transform feedback), CPU frames both ways, over the 87 scenes in
+// float. The window positions are the same bits (the same float operations in the same
+// order), so every coverage frame is identical sample for sample; the colours agree to float
+// rounding (pow, exp and acos are llvmpipe's approximations in GL, libm's in C++): measured
+// worst 0.03 levels, bound 0.1.
+TEST(RaycastFloat, CpuVertexPassIsTheShaders) {
+  ASSERT_TRUE(renderScenes("vgl", "P3D_FLOAT_TARGETS=1 P3D_FAST=cpu P3D_VERTEX_PASS=gl", "pfm") &&
+              renderScenes("vcpu", "P3D_FLOAT_TARGETS=1 P3D_FAST=cpu", "pfm"))
+      << "raycast_scenes did not run with float targets";
+  auto frame = [](const char* way, int n) { return sceneFrame(way, n, "pfm"); };
+  double worst = 0;
+  long differing = 0, pixels = 0;
+  for (int c = 0; c < raycast::kConfigCount; c++) {
+    const raycast::Config k = raycast::config(c);
+    p3d::FloatImage covG = loadFloat(frame("vgl", 2 * c + 1)), covC = loadFloat(frame("vcpu", 2 * c + 1));
+    p3d::FloatImage g = loadFloat(frame("vgl", 2 * c + 2)), f = loadFloat(frame("vcpu", 2 * c + 2));
+    ASSERT_EQ(g.rgb.size(), f.rgb.size());
+    ASSERT_FALSE(g.rgb.empty());
+    EXPECT_TRUE(covG.rgb == covC.rgb) << raycast::describe(k) << ": the coverage differs, so a window position does";
+    double frameWorst = 0;
+    for (int y = 0; y < g.height; y++)
+      for (int x = 0; x < g.width; x++) {
+        const double e = levelsApart(g, f, x, y);
+        frameWorst = std::max(frameWorst, e);
+        differing += e > 0;
+      }
+    pixels += long(g.width) * g.height;
+    EXPECT_LE(frameWorst, 0.1) << raycast::describe(k) << ": a pixel differs by " << frameWorst << " levels";
+    worst = std::max(worst, frameWorst);
+  }
+  std::printf("cpu vertex pass against GL's: %d scenes, coverage identical; %ld of %ld pixels differ at all, worst "
+              "%.4f levels\n",
+              raycast::kConfigCount, differing, pixels, worst);
+}
+
 struct Sketch {
   const char* path;
   const char* name;
