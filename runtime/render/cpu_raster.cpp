@@ -154,6 +154,15 @@ const FrontFacets::Selection& FrontFacets::select(const Mesh& mesh, glm::vec3 ey
   return a.selection;
 }
 
+void CpuRaster::forRanges(size_t n, const std::function<void(size_t, size_t)>& body) {
+  constexpr size_t kMinSplit = 2048;  // a hand-off costs ~10-20 us; a vertex ~40 ns
+  if (!helper_ || n < kMinSplit) return body(0, n);
+  const size_t half = n / 2;
+  helper_->run([&] { body(half, n); });
+  body(0, half);
+  helper_->wait();
+}
+
 CpuRaster::CpuRaster() = default;
 CpuRaster::~CpuRaster() = default;
 

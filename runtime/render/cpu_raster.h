@@ -17,7 +17,9 @@
 // gl_renderer.cpp decides when a frame qualifies (P3D_FAST, README "Speed") and falls back to
 // the GL path, replaying the frame, the moment it does not.
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -91,6 +93,9 @@ class CpuRaster {
   // 3 indices a triangle. Its samples must be ones no draw since the clear covered (the
   // caller keeps the draws' rectangles apart). Returns the facets drawn.
   long drawConvex(const std::vector<PassVertex>& v, const std::vector<uint32_t>& triangles, const PixelRect& rect);
+  // body(begin, end) over [0, n): the second half on the helper thread when there is one
+  // and n is large enough to pay for the hand-off.
+  void forRanges(size_t n, const std::function<void(size_t, size_t)>& body);
   void read(Image& out) const;
   void readFloat(FloatImage& out) const;
   // The picture in GL's row order (bottom first): RGBA8, or RGBA floats with float colours.

@@ -428,7 +428,7 @@ class GLRenderer final : public Renderer {
       if (!gl_->fast.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
     } else {
       if (!cpuVertexPassTakes(dc)) return false;
-      cpuVertexPass(dc, w_, h_, &facing.vertices, pass_);
+      cpuVertexPass(dc, w_, h_, &facing.vertices, pass_, [this](size_t n, const auto& body) { cpu_.forRanges(n, body); });
     }
     if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
     for (const PixelRect& r : rects_)
