@@ -243,9 +243,9 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
   for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
     const uint32_t i0 = triangles[t], i1 = triangles[t + 1], i2 = triangles[t + 2];
     if (i0 >= nv || i1 >= nv || i2 >= nv) continue;
-    const PassVertex* P[3] = {&v[i0], &v[i1], &v[i2]};
+    const uint32_t I[3] = {i0, i1, i2};
     int64_t X[3], Y[3];
-    for (int k = 0; k < 3; k++) Y[k] = snap(P[k]->window.y);
+    for (int k = 0; k < 3; k++) Y[k] = snapped_[2 * size_t(I[k]) + 1];
     // The rows the facet can touch, within the draw's rectangle and this band (checked
     // first: both bands walk every facet).
     const int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
@@ -254,7 +254,7 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
     const int py0 = int(std::max<int64_t>(rect.y0, -((maxSy - minY) >> 8)));
     const int py1 = int(std::min<int64_t>(rect.y1 - 1, (maxY - minSy) >> 8));
     if (py1 < band0 || py0 >= band1) continue;
-    for (int k = 0; k < 3; k++) X[k] = snap(P[k]->window.x);
+    for (int k = 0; k < 3; k++) X[k] = snapped_[2 * size_t(I[k])];
     // P3D's front faces wind clockwise on screen (glFrontFace(GL_CW), y up): negative area.
     // Zero area is culled too, as the rasteriser does.
     const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
@@ -265,6 +265,7 @@ long CpuRaster::drawFacets(const std::vector<PassVertex>& v, const std::vector<u
     const int px0 = int(std::max<int64_t>(rect.x0, -((maxSx - minX) >> 8)));
     const int px1 = int(std::min<int64_t>(rect.x1 - 1, (maxX - minSx) >> 8));
     if (px0 > px1 || py0 > py1) continue;
+    const PassVertex* P[3] = {&v[i0], &v[i1], &v[i2]};
 
     // Edge k runs from corner k to corner k+1; the inside is to its right (clockwise), where
     //   E_k(Q) = dy (Qx - Xk) - dx (Qy - Yk) >= 0.
@@ -430,6 +431,16 @@ long CpuRaster::drawConvex(const std::vector<PassVertex>& v, const std::vector<u
   if (sum_.size() != size_t(w_) * size_t(h_) * 3) {
     sum_.assign(size_t(w_) * size_t(h_) * 3, 0.0f);
     count_.assign(size_t(w_) * size_t(h_), 0);
+  }
+  // Every vertex snapped once (a vertex is shared by about six facets, and both bands read
+  // them): 8 bytes a vertex where the facet tests look first.
+  // (bounds() has refused any draw with a vertex beyond kMaxWindow or not finite; such a
+  // vertex is put at 0 here all the same, so that no conversion can overflow.)
+  snapped_.resize(2 * v.size());
+  auto inRange = [](float c) { return std::fabs(c) < kMaxWindow ? c : 0.0f; };
+  for (size_t i = 0; i < v.size(); i++) {
+    snapped_[2 * i] = int32_t(snap(inRange(v[i].window.x)));
+    snapped_[2 * i + 1] = int32_t(snap(inRange(v[i].window.y)));
   }
   // Two bands of rows, one on the helper thread: they write disjoint pixels. Small draws
   // are not worth the hand-off (~10 us).

@@ -119,6 +119,7 @@ class CpuRaster {
   std::vector<float> sum_;
   std::vector<uint8_t> count_;
   std::vector<uint32_t> touched_[2];  // per band: the pixels with samples in sum_
+  std::vector<int32_t> snapped_;      // the current draw's vertices in 1/256 pixel: x, y
   class Helper;
   std::unique_ptr<Helper> helper_;  // a second thread (two or more cores)
   void fill(const PixelRect& r);

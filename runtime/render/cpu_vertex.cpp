@@ -46,7 +46,10 @@ float falloffFactor(vec3 lightPos, vec3 vertPos, vec3 coeff) {
   float d2 = glm::dot(lpv, lpv);
   return 1.0f / glm::dot(vec3(1.0f, std::sqrt(d2), d2), coeff);
 }
-float safePow(float x, float e) { return x > 0.0f ? std::pow(x, e) : (e == 0.0f ? 1.0f : 0.0f); }
+// (pow(x, 1) is x exactly: Processing's default shininess costs no pow.)
+float safePow(float x, float e) {
+  return x > 0.0f ? (e == 1.0f ? x : std::pow(x, e)) : (e == 0.0f ? 1.0f : 0.0f);
+}
 float spotFactor(vec3 lightPos, vec3 vertPos, vec3 lightNorm, float minCos, float spotExp) {
   vec3 lpv = safeNormalize(lightPos - vertPos);
   float spotCos = glm::dot(-lightNorm, lpv);
