@@ -82,7 +82,8 @@ Runs the sketch in a window, or headless (OSMesa) when there is no display or wi
 options:
   --headless         render off-screen; no window (also the fallback without a display)
   --backend B        window, osmesa or egl (default: a window if a display works, else
-                     OSMesa, else EGL surfaceless; also the environment P3D_BACKEND)
+                     OSMesa, else EGL surfaceless, opened when a frame first needs GL:
+                     frames of spheres are drawn on the CPU; also the environment P3D_BACKEND)
   --frames N         run N frames of draw(), then exit (headless default: 60, or up to
                      the last event of --events)
   --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)

@@ -12,8 +12,9 @@
 //    perspective-correct from the unsnapped window positions (what MSAA without sample shading
 //    computes), clamped, and rounded to 8 bits per sample unless the targets are float;
 //  * resolve: the average of the pixel's samples, the uncovered ones the background.
-// The vertex numbers (lit colour, window position, 1/w) come from the mesh path's own vertex
-// shader (sphere_raycast's transform-feedback pass), so lighting is not written twice.
+// The vertex numbers (lit colour, window position, 1/w) come from the mesh path's vertex
+// shader run in C++ (cpu_vertex.h; its window positions are llvmpipe's to the bit), or from
+// the shader itself read back (sphere_raycast's transform-feedback pass, P3D_VERTEX_PASS=gl).
 // gl_renderer.cpp decides when a frame qualifies (P3D_FAST, README "Speed") and falls back to
 // the GL path, replaying the frame, the moment it does not.
 #pragma once

@@ -5,6 +5,8 @@
 // the previous frame stays underneath. At the end of a frame it is resolved into a plain
 // RGBA8 framebuffer, which is read back (PNG) and, in a window, copied to the screen.
 // Window and headless runs therefore produce the same pixels.
+// Frames of background() and spheres are drawn on the CPU instead (cpu_raster.h), and a
+// headless renderer opens its context only when a frame first needs GL (gl_renderer.h).
 #include "gl_renderer.h"
 
 #include <glad/gl.h>
@@ -384,10 +386,10 @@ class GLRenderer final : public Renderer {
   // resolved colour into all its samples).
   // On llvmpipe the GL path costs about 1 us per front triangle and a fixed ~0.3 ms a frame
   // (the multisampled buffers' clear and resolve), the ray caster ~60 ns per covered pixel;
-  // the CPU path ~50 ns per front facet and ~35 ns per vertex for the vertex pass, on two
-  // threads, and was faster in every chapter sketch at every detail (README "Speed"), so
+  // the CPU path ~50 ns per front facet and ~25 ns per vertex for the C++ vertex pass, on
+  // two threads, and was faster in every chapter sketch at every detail (README "Speed"), so
   // Auto takes every frame it can. A frame past this many facets goes to GL all the same:
-  // the CPU's buffers grow with it.
+  // the CPU's buffers grow with it. (kListSkips: GL's own vertex pass only.)
   static constexpr long kCpuTriangleBudget = 2000000;
   static constexpr size_t kListSkips = 4096;
 

@@ -39,7 +39,8 @@ class SphereRaycaster {
   void beginFrame() { drawInFrame_ = 0, proxyInFrame_ = 0; }
   bool enabled() const { return mode_ != Mode::Off; }
   static Mode modeFromEnvironment();  // P3D_FAST: "0" Off, "1" Always, "cpu" VertexPassOnly, else Auto
-  // The mesh path's own vertex shader over a sphere's vertices, read back (for cpu_raster.h):
+  // The mesh path's own vertex shader over a sphere's vertices, read back (for cpu_raster.h
+  // with P3D_VERTEX_PASS=gl: the reference the C++ pass, cpu_vertex.h, is tested against):
   // per vertex its lit colour and window position; only vertices `ids` (in that order), or all.
   // False where the call is not a sphere.
   bool vertexPass(const DrawCall& dc, std::vector<PassVertex>& out, const std::vector<uint32_t>* ids = nullptr);
