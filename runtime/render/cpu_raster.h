@@ -12,12 +12,15 @@
 //    perspective-correct from the unsnapped window positions (what MSAA without sample shading
 //    computes), clamped, and rounded to 8 bits per sample unless the targets are float;
 //  * resolve: the average of the pixel's samples, the uncovered ones the background.
-// The vertex numbers (lit colour, window position, 1/w) come from the mesh path's own vertex
-// shader (sphere_raycast's transform-feedback pass), so lighting is not written twice.
+// The vertex numbers (lit colour, window position, 1/w) come from the mesh path's vertex
+// shader run in C++ (cpu_vertex.h; its window positions are llvmpipe's to the bit), or from
+// the shader itself read back (sphere_raycast's transform-feedback pass, P3D_VERTEX_PASS=gl).
 // gl_renderer.cpp decides when a frame qualifies (P3D_FAST, README "Speed") and falls back to
 // the GL path, replaying the frame, the moment it does not.
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -91,6 +94,9 @@ class CpuRaster {
   // 3 indices a triangle. Its samples must be ones no draw since the clear covered (the
   // caller keeps the draws' rectangles apart). Returns the facets drawn.
   long drawConvex(const std::vector<PassVertex>& v, const std::vector<uint32_t>& triangles, const PixelRect& rect);
+  // body(begin, end) over [0, n): the second half on the helper thread when there is one
+  // and n is large enough to pay for the hand-off.
+  void forRanges(size_t n, const std::function<void(size_t, size_t)>& body);
   void read(Image& out) const;
   void readFloat(FloatImage& out) const;
   // The picture in GL's row order (bottom first): RGBA8, or RGBA floats with float colours.
@@ -114,6 +120,7 @@ class CpuRaster {
   std::vector<float> sum_;
   std::vector<uint8_t> count_;
   std::vector<uint32_t> touched_[2];  // per band: the pixels with samples in sum_
+  std::vector<int32_t> snapped_;      // the current draw's vertices in 1/256 pixel: x, y
   class Helper;
   std::unique_ptr<Helper> helper_;  // a second thread (two or more cores)
   void fill(const PixelRect& r);
