@@ -41,6 +41,9 @@ vec3 safeNormalize(vec3 v) {
   float len = glm::length(v);
   return len > 0.0f ? v * (1.0f / len) : vec3(0.0f);
 }
+// (lightFalloff() keeps the coefficients >= 0 and not all 0, so this is finite and positive
+// except with c = l = 0 at the light itself: +inf there, as in the GLSL; the rasteriser
+// clamps the colour, and a NaN channel becomes 0, as a colour buffer would store it.)
 float falloffFactor(vec3 lightPos, vec3 vertPos, vec3 coeff) {
   vec3 lpv = lightPos - vertPos;
   float d2 = glm::dot(lpv, lpv);
