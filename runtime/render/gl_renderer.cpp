@@ -154,7 +154,7 @@ class GLRenderer final : public Renderer {
   // A frame needs GL: open the context now if it is not open yet. Failing here ends the
   // sketch: open_ has said why.
   void needGl() {
-    if (gl_ && platform_) return;
+    if (gl_) return;  // (made only once open_ gave a context)
     std::string error;
     if (!openGl(error)) {
       if (!error.empty()) notice(error);  // the context opened, but its buffers could not be made

@@ -111,9 +111,11 @@ TEST(CpuVertexPass, ProcessingHighlightAtItsPeakIsKsTimesTheLight) {
   dc.material.shininess = 200;
   addLight(dc, directional({0, 0, -1}, vec3(1), vec3(1)));
   expectColour(one(dc), vec3(0.75f), 1e-6f);
-  // The light edge-on (L = +x): no Lambert, and H = normalize(x + z): (N.H)^200 = 2^-100.
+  // The light edge-on (L = +x): no Lambert, and H = normalize(x + z): with shine 4,
+  // (N.H)^4 = (1/sqrt 2)^4 = 1/4, so ks / 4 (Processing has no N.L gate).
   dc.lights.light[0].normal = vec3(-1, 0, 0);
-  expectColour(one(dc), vec3(0.5f * std::pow(std::sqrt(0.5f), 200.0f)), 1e-9f);
+  dc.material.shininess = 4;
+  expectColour(one(dc), vec3(0.125f), 1e-6f);
 }
 
 TEST(CpuVertexPass, FalloffAndAmbientOfAPointLight) {
