@@ -95,8 +95,13 @@ target_include_directories(p3d PRIVATE runtime)
 target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
 target_compile_options(p3d PRIVATE ${P3D_WARNINGS})
 
+# Processing's .pde sketches: pde2cpp, p3d_java, p3d_add_pde_sketch() (cmake/P3dPde.cmake).
+include(cmake/P3dPde.cmake)
+
 # p3d_add_sketches(<dir>): each <dir>/<name>.cpp and <dir>/<name>/<name>.cpp (with every
-# .cpp beside it) becomes the executable <name>.
+# .cpp beside it) becomes the executable <name>; so does a Processing sketch folder
+# <dir>/<name>/<name>.pde (with its other tabs); a folder of such sketch folders
+# <dir>/<book>/<name>/<name>.pde becomes build/bin/<book>/<name>.
 function(p3d_add_sketches dir)
   file(GLOB singles CONFIGURE_DEPENDS ${dir}/*.cpp)
   foreach(src ${singles})
@@ -113,6 +118,10 @@ function(p3d_add_sketches dir)
       add_executable(${name} ${srcs})
       target_link_libraries(${name} PRIVATE p3d)
       target_compile_options(${name} PRIVATE ${P3D_WARNINGS})
+    elseif(IS_DIRECTORY ${folder} AND EXISTS ${folder}/${name}.pde)
+      p3d_add_pde_sketch(${name} ${folder})
+    elseif(IS_DIRECTORY ${folder})
+      p3d_add_pde_sketchbook(${folder})
     endif()
   endforeach()
 endfunction()

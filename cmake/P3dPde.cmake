@@ -1,0 +1,64 @@
+# Processing sketches (.pde) in the build: the translator, Java's semantics, and the sketch rule.
+#
+#   p3d_add_pde_sketch(<target> <folder> [OUTPUT_NAME <name>] [OUTPUT_DIRECTORY <dir>])
+#       <folder>/<Name>.pde and the folder's other .pde tabs -> pde2cpp -> the executable.
+#   p3d_add_pde_sketchbook(<folder>)
+#       every <folder>/<Name>/<Name>.pde -> build/bin/<folder's name>/<Name> (target <folder>_<Name>).
+#
+# Translated sketches are built with -fwrapv: Java's int arithmetic wraps, C++'s would be
+# undefined. They share one precompiled header (processing.h + pde/java.h) with the same flags.
+
+# pde2cpp: no GL, no runtime; only the C++ standard library.
+file(GLOB P3D_PDE2CPP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/../runtime/pde/*.cpp)
+add_executable(pde2cpp ${P3D_PDE2CPP_SOURCES})
+target_compile_options(pde2cpp PRIVATE ${P3D_WARNINGS})
+
+# p3d_java: what pde/java.h declares (Java's number text, exceptions with the .pde line, ...).
+file(GLOB P3D_JAVA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/../runtime/java/*.cpp)
+add_library(p3d_java STATIC ${P3D_JAVA_SOURCES})
+target_link_libraries(p3d_java PUBLIC p3d_core)
+target_compile_options(p3d_java PRIVATE ${P3D_WARNINGS} PUBLIC -fwrapv)
+
+# One precompiled header for every translated sketch (a sketch reuses it: same flags).
+set(P3D_PDE_PCH_SOURCE ${CMAKE_BINARY_DIR}/generated/pde_pch.cpp)
+file(WRITE ${P3D_PDE_PCH_SOURCE}.in "// the precompiled header's own translation unit\n")
+configure_file(${P3D_PDE_PCH_SOURCE}.in ${P3D_PDE_PCH_SOURCE} COPYONLY)
+add_library(p3d_pde_pch OBJECT ${P3D_PDE_PCH_SOURCE})
+target_link_libraries(p3d_pde_pch PRIVATE p3d_java)
+target_compile_options(p3d_pde_pch PRIVATE ${P3D_WARNINGS})
+target_precompile_headers(p3d_pde_pch PRIVATE <processing.h> <pde/java.h>)
+
+function(p3d_add_pde_sketch target folder)
+  cmake_parse_arguments(ARG "" "OUTPUT_NAME;OUTPUT_DIRECTORY" "" ${ARGN})
+  get_filename_component(name ${folder} NAME)
+  file(GLOB tabs CONFIGURE_DEPENDS ${folder}/*.pde ${folder}/*.java)
+  set(cpp ${CMAKE_BINARY_DIR}/pde/${target}/${name}.cpp)
+  add_custom_command(
+    OUTPUT ${cpp}
+    COMMAND pde2cpp -o ${cpp} ${folder}
+    DEPENDS pde2cpp ${tabs}
+    COMMENT "pde2cpp ${name}"
+    VERBATIM)
+  add_executable(${target} ${cpp})
+  target_link_libraries(${target} PRIVATE p3d p3d_java)
+  target_compile_options(${target} PRIVATE ${P3D_WARNINGS})
+  target_precompile_headers(${target} REUSE_FROM p3d_pde_pch)
+  if(ARG_OUTPUT_NAME)
+    set_target_properties(${target} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT_NAME})
+  endif()
+  if(ARG_OUTPUT_DIRECTORY)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
+  endif()
+endfunction()
+
+function(p3d_add_pde_sketchbook folder)
+  get_filename_component(book ${folder} NAME)
+  file(GLOB entries LIST_DIRECTORIES true CONFIGURE_DEPENDS ${folder}/*)
+  foreach(entry ${entries})
+    get_filename_component(name ${entry} NAME)
+    if(IS_DIRECTORY ${entry} AND EXISTS ${entry}/${name}.pde)
+      p3d_add_pde_sketch(${book}_${name} ${entry} OUTPUT_NAME ${name}
+                         OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${book})
+    endif()
+  endforeach()
+endfunction()
