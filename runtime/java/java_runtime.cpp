@@ -271,3 +271,16 @@ Array<String> sort(const Array<String>& a) {
 }
 
 }  // namespace pde
+
+namespace pde {
+// Math.random(): java.util.Random's generator (48-bit LCG) from a fixed seed, nextDouble().
+double mathRandom() {
+  static std::uint64_t seed = (0x5DEECE66DULL ^ 0) & ((1ULL << 48) - 1);
+  auto next = [](int bits) {
+    seed = (seed * 0x5DEECE66DULL + 0xBULL) & ((1ULL << 48) - 1);
+    return std::int64_t(seed >> (48 - bits));
+  };
+  std::int64_t hi = next(26), lo = next(27);
+  return double((hi << 27) + lo) * 0x1.0p-53;
+}
+}  // namespace pde

@@ -88,7 +88,7 @@ std::string String::utf8() const { return pde::utf8(units()); }
 char16_t String::charAt(int i) const {
   const std::u16string& u = units();
   if (i < 0 || std::size_t(i) >= u.size())
-    throwJava("StringIndexOutOfBoundsException", "index " + std::to_string(i) + ", length " + std::to_string(u.size()));
+    throwJava("StringIndexOutOfBoundsException", "String index out of range: " + std::to_string(i));
   return u[std::size_t(i)];
 }
 
@@ -293,12 +293,12 @@ bool parseJavaNumber(const String& s, F& out) {
 }  // namespace
 
 int parseInt(const String& s) { return parseInt(s, 0); }
-int parseInt(const String& s, int otherwise) {  // PApplet.parseInt: also "12.7" -> 12
-  if (s.isNull()) return otherwise;
+// PApplet.parseInt: the digits before a '.', as Integer.parseInt reads them (no spaces), else
+// `otherwise`; null: NullPointerException, as there.
+int parseInt(const String& s, int otherwise) {
+  int at = s.indexOf(u'.');
   int v;
-  if (parseJavaInt(s.trim().units(), v)) return v;
-  float f;
-  if (s.indexOf(u'.') >= 0 && parseJavaNumber(s, f)) return toInt(f);
+  if (parseJavaInt(at < 0 ? s.units() : s.units().substr(0, std::size_t(at)), v)) return v;
   return otherwise;
 }
 float parseFloat(const String& s) { return parseFloat(s, NAN); }

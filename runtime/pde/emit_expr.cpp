@@ -329,6 +329,7 @@ std::string Emitter::call(const Expr& e) {
     return printCall(e);
   if (!recv && n == "printArray" && (!e.func || e.func->kind == Func::Api)) return "printArray(" + expr(*e.kids[1]) + ")";
   if (!recv && !e.func && (n == "int" || n == "float" || n == "boolean" || n == "char" || n == "byte")) return convertCall(e);
+  if (!e.func && recv && n == "clone") return receiver(*recv) + "clone()";  // an array's copy
   if (!e.func) {  // Processing's array functions
     std::string fn = n == "arraycopy" ? "arrayCopy" : n;
     std::string s = "pde::" + fn + "(";

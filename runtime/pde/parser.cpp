@@ -592,17 +592,24 @@ void decideMode(Sketch& sketch, Diagnostics& diag) {
   sketch.staticMode = sketch.methods.empty();
   if (sketch.staticMode) {
     // The whole text is setup(): its variables are setup()'s locals, in their places.
+    std::vector<StmtP> ordered;
     for (Member& m : sketch.members) {
-      if (m.kind != Member::FieldM) continue;
-      Field& f = sketch.fields[std::size_t(m.index)];
-      auto s = std::make_unique<Stmt>();
-      s->kind = SK::Local;
-      s->pos = f.pos;
-      s->end = f.end;
-      s->decl = std::move(f.decl);
-      m = {Member::StatementM, int(sketch.statements.size())};
-      sketch.statements.push_back(std::move(s));
+      if (m.kind == Member::FieldM) {
+        Field& f = sketch.fields[std::size_t(m.index)];
+        auto s = std::make_unique<Stmt>();
+        s->kind = SK::Local;
+        s->pos = f.pos;
+        s->end = f.end;
+        s->decl = std::move(f.decl);
+        ordered.push_back(std::move(s));
+      } else if (m.kind == Member::StatementM) {
+        ordered.push_back(std::move(sketch.statements[std::size_t(m.index)]));
+      } else {
+        continue;
+      }
+      m = {Member::StatementM, int(ordered.size()) - 1};
     }
+    sketch.statements = std::move(ordered);
     sketch.fields.clear();
     return;
   }

@@ -54,6 +54,7 @@ const Type* Types::intern(Type t, const std::string& key) {
 }
 
 const Type* Types::prim(Type::Kind k) {
+  if (k == Type::String) return lib(libClass("String"));  // one String type, with its methods
   Type t;
   t.kind = k;
   return intern(t, "p" + std::to_string(int(k)));

@@ -27,6 +27,7 @@
 #include "java_array.h"
 #include "java_list.h"
 #include "java_map.h"
+#include "java_math.h"
 
 namespace pde {
 

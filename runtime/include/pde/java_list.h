@@ -242,8 +242,8 @@ class NumberList : public Object {
   void shuffleWith(float (*random)(float));
 
  private:
-  std::size_t checked(int index) const {
-    if (index < 0 || index >= size()) indexOutOfBounds("ArrayIndexOutOfBoundsException", index, size());
+  std::size_t checked(int index) const {  // Processing's message: new ArrayIndexOutOfBoundsException(index)
+    if (index < 0 || index >= size()) throwJava("ArrayIndexOutOfBoundsException", "Array index out of range: " + std::to_string(index));
     return std::size_t(index);
   }
   void checkMinMax(const char* function) const;
@@ -296,8 +296,8 @@ class StringList : public Object {
   const String* end() const { return v_.data() + v_.size(); }
 
  private:
-  std::size_t checked(int index) const {
-    if (index < 0 || index >= size()) indexOutOfBounds("ArrayIndexOutOfBoundsException", index, size());
+  std::size_t checked(int index) const {  // Processing's message: new ArrayIndexOutOfBoundsException(index)
+    if (index < 0 || index >= size()) throwJava("ArrayIndexOutOfBoundsException", "Array index out of range: " + std::to_string(index));
     return std::size_t(index);
   }
   std::vector<String> v_;
