@@ -10,12 +10,16 @@
 using p3d::ctx;
 
 int width = 100, height = 100, frameCount = 0;
+float frameRate = 60;  // PApplet's initial value; the runner's moving average afterwards
+bool focused = true;
 
 namespace {
 constexpr int kMaxSize = 16384;  // larger than any GL_MAX_RENDERBUFFER_SIZE we can rely on
 }
 
-void size(int w, int h, int /*renderer: always P3D here*/) {
+void size(int w, int h) { size(w, h, JAVA2D); }
+
+void size(int w, int h, int renderer) {
   auto& c = ctx();
   if (c.sizeCalled || c.hasSurface()) {
     if (w != c.state.width || h != c.state.height)
@@ -35,6 +39,7 @@ void size(int w, int h, int /*renderer: always P3D here*/) {
     h = ch;
   }
   c.sizeCalled = true;
+  c.state.renderer = renderer == JAVA2D || renderer == P2D ? renderer : P3D;
   c.state.resize(w, h);
   ::width = w;
   ::height = h;
@@ -42,7 +47,7 @@ void size(int w, int h, int /*renderer: always P3D here*/) {
   // noSmooth() may still follow size(), as in Processing.
 }
 
-void frameRate(float fps) {
+void p3d_frameRate(float fps) {
   if (!(fps > 0) || !std::isfinite(fps)) {
     p3d::warnOnce("frameRate:range", "frameRate(" + std::to_string(fps) +
                                          "): the rate must be a positive number; keeping " +
@@ -52,7 +57,7 @@ void frameRate(float fps) {
   ctx().targetFps = fps;
 }
 
-float frameRate() { return float(1.0 / ctx().frameTimeAvg); }
+float p3d_frameRate() { return ::frameRate; }
 
 int millis() { return ctx().millisSource ? ctx().millisSource() : 0; }
 
@@ -61,15 +66,29 @@ void loop() { ctx().looping = true; }
 void redraw() { ctx().redrawRequested = true; }
 void exit() { ctx().exitRequested = true; }
 
+void smooth() { smooth(2); }  // P3D: smooth() is smooth(2), its default
+
+// Processing's P3D asks the GPU for `level` samples a pixel; the renderer gives the nearest
+// count it has (llvmpipe: 1 or 4; the CPU renderer 1, 2, 4 or 8), and --counters says which.
 void smooth(int level) {
   if (ctx().hasSurface()) {
     p3d::warnOnce("smooth:late", "smooth() must be called in setup() before drawing; ignored");
     return;
   }
-  ctx().requestedSamples = level < 1 ? 1 : level;
+  int use = level < 1 ? 1 : (level > 8 ? 8 : level);
+  if (use != level)
+    p3d::warnOnce("smooth:range", "smooth(" + std::to_string(level) + "): the level must be 1 (no smoothing), 2, 4 or 8; using " +
+                                      std::to_string(use));
+  ctx().requestedSamples = use;
 }
 
-void noSmooth() { smooth(1); }
+void noSmooth() {
+  if (ctx().hasSurface()) {
+    p3d::warnOnce("smooth:late", "noSmooth() must be called in setup() before drawing; ignored");
+    return;
+  }
+  ctx().requestedSamples = 1;
+}
 
 void saveFrame() { saveFrame("screen-####.png"); }
 void saveFrame(const std::string& name) {
@@ -77,12 +96,3 @@ void saveFrame(const std::string& name) {
   if (!ctx().save(name, error)) p3d::warnOnce("saveFrame:" + name, "saveFrame(): " + error);
 }
 
-void println(const std::string& s) { std::printf("%s\n", s.c_str()); std::fflush(stdout); }
-void println(const char* s) { println(std::string(s)); }
-void println(int v) { println(std::to_string(v)); }
-void println(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  println(std::string(buf));
-}
-void print(const std::string& s) { std::printf("%s", s.c_str()); std::fflush(stdout); }

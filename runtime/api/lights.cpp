@@ -8,6 +8,7 @@
 
 #include "../core/context.h"
 #include "../core/message.h"
+#include "api_util.h"
 #include "processing.h"
 
 using p3d::ctx;
@@ -15,8 +16,10 @@ using p3d::Light;
 using p3d::LightKind;
 
 namespace {
-glm::vec3 lightRgb(float r, float g, float b) {
-  return {p3d::lightChannel(r), p3d::lightChannel(g), p3d::lightChannel(b)};
+// A light's colour: PGraphicsOpenGL.lightAmbient/lightDiffuse keep colorCalc's floats.
+glm::vec3 lightRgb(const char* call, float r, float g, float b) {
+  p3d::CalcColor c = p3d::api::colorOf(call, r, g, b);
+  return {c.r, c.g, c.b};
 }
 
 glm::vec4 eyePosition(float x, float y, float z) {
@@ -51,9 +54,13 @@ void lights() {
   s.lights.enabled = true;
   s.currentFalloff = {1, 0, 0};
   s.currentLightSpecular = {0, 0, 0};
-  // 0.5 exactly (127.5/255): the docs say 128 (processing/processing#410).
-  ambientLight(127.5f, 127.5f, 127.5f);
-  directionalLight(127.5f, 127.5f, 127.5f, 0, 0, -1);
+  // Half of each maximum, read in RGB whatever the colorMode() (PGraphicsOpenGL.lights): 0.5
+  // exactly (the docs say 128: processing/processing#410).
+  const p3d::ColorMode saved = s.colorMode;
+  s.colorMode.mode = RGB;
+  ambientLight(saved.x * 0.5f, saved.y * 0.5f, saved.z * 0.5f);
+  directionalLight(saved.x * 0.5f, saved.y * 0.5f, saved.z * 0.5f, 0, 0, -1);
+  s.colorMode = saved;
 }
 
 void noLights() {
@@ -61,20 +68,20 @@ void noLights() {
   ctx().state.lights.count = 0;
 }
 
-void ambientLight(float r, float g, float b) { ambientLight(r, g, b, 0, 0, 0); }
-void ambientLight(float r, float g, float b, float x, float y, float z) {
+void ambientLight(float v1, float v2, float v3) { ambientLight(v1, v2, v3, 0, 0, 0); }
+void ambientLight(float v1, float v2, float v3, float x, float y, float z) {
   Light l;
   l.kind = LightKind::Ambient;
-  l.ambient = lightRgb(r, g, b);
+  l.ambient = lightRgb("ambientLight", v1, v2, v3);
   l.position = eyePosition(x, y, z);  // matters only when the falloff is not constant
   l.falloff = ctx().state.currentFalloff;
   add("ambientLight", l);
 }
 
-void directionalLight(float r, float g, float b, float nx, float ny, float nz) {
+void directionalLight(float v1, float v2, float v3, float nx, float ny, float nz) {
   Light l;
   l.kind = LightKind::Directional;
-  l.diffuse = lightRgb(r, g, b);
+  l.diffuse = lightRgb("directionalLight", v1, v2, v3);
   l.specular = ctx().state.currentLightSpecular;
   l.normal = eyeDirection("directionalLight", nx, ny, nz);
   l.position = glm::vec4(0, 0, 0, 0);  // w = 0 marks a directional light
@@ -82,21 +89,21 @@ void directionalLight(float r, float g, float b, float nx, float ny, float nz) {
   add("directionalLight", l);
 }
 
-void pointLight(float r, float g, float b, float x, float y, float z) {
+void pointLight(float v1, float v2, float v3, float x, float y, float z) {
   Light l;
   l.kind = LightKind::Point;
-  l.diffuse = lightRgb(r, g, b);
+  l.diffuse = lightRgb("pointLight", v1, v2, v3);
   l.specular = ctx().state.currentLightSpecular;
   l.position = eyePosition(x, y, z);
   l.falloff = ctx().state.currentFalloff;
   add("pointLight", l);
 }
 
-void spotLight(float r, float g, float b, float x, float y, float z, float nx, float ny, float nz,
+void spotLight(float v1, float v2, float v3, float x, float y, float z, float nx, float ny, float nz,
                float angle, float concentration) {
   Light l;
   l.kind = LightKind::Spot;
-  l.diffuse = lightRgb(r, g, b);
+  l.diffuse = lightRgb("spotLight", v1, v2, v3);
   l.specular = ctx().state.currentLightSpecular;
   l.position = eyePosition(x, y, z);
   l.normal = eyeDirection("spotLight", nx, ny, nz);
@@ -121,4 +128,6 @@ void lightFalloff(float constant, float linear, float quadratic) {
 }
 
 void lightSpecular(float gray) { lightSpecular(gray, gray, gray); }
-void lightSpecular(float r, float g, float b) { ctx().state.currentLightSpecular = lightRgb(r, g, b); }
+void lightSpecular(float v1, float v2, float v3) {
+  ctx().state.currentLightSpecular = lightRgb("lightSpecular", v1, v2, v3);
+}

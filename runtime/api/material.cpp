@@ -1,30 +1,35 @@
 // material.cpp - ambient, specular, emissive, shininess (captured by each shape at call time).
+//
+// Colours in the current colorMode(), kept as 8 bits a channel as P3D keeps its int
+// ambientColor, specularColor and emissiveColor.
 #include <cmath>
 #include <string>
 
 #include "../core/context.h"
 #include "../core/message.h"
+#include "api_util.h"
 #include "processing.h"
 
 using p3d::ctx;
-using p3d::quantize8;
+using p3d::api::colorOf;
 
 namespace {
-glm::vec3 rgb8(float r, float g, float b) { return {quantize8(r), quantize8(g), quantize8(b)}; }
-}  // namespace
-
-void ambient(float gray) { ambient(gray, gray, gray); }
-void ambient(float r, float g, float b) {
+glm::vec3 rgb8(const p3d::CalcColor& c) { return {c.r8(), c.g8(), c.b8()}; }
+void setAmbient(const p3d::CalcColor& c) {
   auto& m = ctx().state.material;
-  m.ambient = rgb8(r, g, b);
+  m.ambient = rgb8(c);
   m.setAmbient = true;  // from now on fill() no longer changes the ambient colour
 }
+}  // namespace
 
-void specular(float gray) { specular(gray, gray, gray); }
-void specular(float r, float g, float b) { ctx().state.material.specular = rgb8(r, g, b); }
+void ambient(GrayOrColor v) { setAmbient(colorOf("ambient", v)); }
+void ambient(float v1, float v2, float v3) { setAmbient(colorOf("ambient", v1, v2, v3)); }
 
-void emissive(float gray) { emissive(gray, gray, gray); }
-void emissive(float r, float g, float b) { ctx().state.material.emissive = rgb8(r, g, b); }
+void specular(GrayOrColor v) { ctx().state.material.specular = rgb8(colorOf("specular", v)); }
+void specular(float v1, float v2, float v3) { ctx().state.material.specular = rgb8(colorOf("specular", v1, v2, v3)); }
+
+void emissive(GrayOrColor v) { ctx().state.material.emissive = rgb8(colorOf("emissive", v)); }
+void emissive(float v1, float v2, float v3) { ctx().state.material.emissive = rgb8(colorOf("emissive", v1, v2, v3)); }
 
 void shininess(float shine) {
   // GLSL pow(x, y) is undefined for y < 0 at x = 0 and overflows for x < 1; NaN poisons every

@@ -1,8 +1,9 @@
 // math.cpp - PApplet's calculation helpers.
 #include <cmath>
-#include <random>
 #include <string>
 
+#include "../core/color.h"
+#include "../core/java_random.h"
 #include "../core/message.h"
 #include "processing.h"
 
@@ -27,18 +28,77 @@ float dist(float x1, float y1, float z1, float x2, float y2, float z2) {
   return mag(x2 - x1, y2 - y1, z2 - z1);
 }
 
+int round(float n) { return p3d::javaRound(n); }
+
+// --- random() and noise(): PApplet's, over java.util.Random (core/java_random.h) ---
+// Processing seeds both generators from the clock; here they start from fixed seeds so that a
+// headless run repeats (the same as randomSeed(0) and noiseSeed(0)).
 namespace {
-std::mt19937& rng() {
-  static std::mt19937 g(0x5eed);  // fixed seed: headless runs are reproducible
+p3d::JavaRandom& rng() {
+  static p3d::JavaRandom g(0);
   return g;
+}
+p3d::PerlinNoise& perlin() {
+  static p3d::PerlinNoise n;
+  return n;
 }
 }  // namespace
 
-float random(float high) { return random(0, high); }
-float random(float low, float high) {
-  if (low >= high) return low;  // PApplet.random returns low for an empty range
-  std::uniform_real_distribution<float> u(low, high);
-  float v = u(rng());
-  return v < high ? v : low;
+float random(float high) {
+  // PApplet.random: 0 for 0 or NaN (avoiding an endless loop), and never `high` itself.
+  if (high == 0 || high != high) return 0;
+  float value;
+  do {
+    value = rng().nextFloat() * high;
+  } while (value == high);
+  return value;
 }
-void randomSeed(long seed) { rng().seed(uint32_t(seed)); }
+
+float random(float low, float high) {
+  if (low >= high) return low;  // also the NaN cases fall through to here or below
+  float diff = high - low;
+  float value;
+  if (!std::isfinite(diff)) {
+    p3d::warnOnce("random:range", "random(" + std::to_string(low) + ", " + std::to_string(high) +
+                                      "): the range must be finite; returning " + std::to_string(low));
+    return low;
+  }
+  do {
+    value = random(diff) + low;
+  } while (value == high);
+  return value;
+}
+
+float randomGaussian() { return float(rng().nextGaussian()); }
+
+void randomSeed(long seed) { rng().setSeed(int64_t(seed)); }
+
+float noise(float x) { return noise(x, 0, 0); }
+float noise(float x, float y) { return noise(x, y, 0); }
+float noise(float x, float y, float z) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+    p3d::warnOnce("noise:nan", "noise(" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) +
+                                   "): the coordinates must be finite numbers; returning 0");
+    return 0;
+  }
+  return perlin().noise(x, y, z);
+}
+
+// Processing keeps the old values for octaves <= 0 and falloff <= 0 (silently). Each octave
+// is one more pass per noise() call; past 64 the step is below any float's resolution, and a
+// huge count would stall the sketch, so it stops there.
+void noiseDetail(int octaves) {
+  constexpr int kMaxOctaves = 64;
+  if (octaves > kMaxOctaves) {
+    p3d::warnOnce("noiseDetail:octaves", "noiseDetail(" + std::to_string(octaves) + "): more than " +
+                                             std::to_string(kMaxOctaves) + " octaves add nothing a float can hold; using " +
+                                             std::to_string(kMaxOctaves));
+    octaves = kMaxOctaves;
+  }
+  perlin().detail(octaves);
+}
+void noiseDetail(int octaves, float falloff) {
+  noiseDetail(octaves);
+  perlin().falloff(falloff);
+}
+void noiseSeed(long seed) { perlin().seed(int64_t(seed)); }

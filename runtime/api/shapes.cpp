@@ -56,6 +56,8 @@ void submit(const p3d::Mesh& mesh, const glm::mat4& objectToEye, const glm::mat3
   dc.lights = c.state.lights;
   dc.cullBackFaces = c.cullHiddenBackFaces && m.hasFill && m.fill.a >= 1 && backFacesHidden(objectToEye, boundRadius, isBox);
   dc.allTerms = !c.specialiseShaders;
+  dc.depthTest = c.state.depthTest;
+  dc.depthWrite = c.state.depthMask;
   c.gfx().draw(dc);
 }
 

@@ -9,8 +9,10 @@
 //   once normal() is called, every vertex keeps the normal current when it was added (those
 //   added before the first normal() keep the previous one: (0, 0, 1) at a frame start).
 // - Strokes and points are never lit: screen-space quads of strokeWeight pixels.
+// - bezierVertex(), quadraticVertex() and curveVertex() mark their first point with a code;
+//   endShape() of a POLYGON turns them into the polyline P3D tessellates (core/shapes2d.h).
 // The geometry is made once per call (core/tessellate.cpp) and goes to the renderer in one
-// DrawCall that owns it (DrawCall::immediate).
+// DrawCall that owns it (DrawCall::immediate). The 2D primitives (shapes_2d.cpp) come here too.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -18,21 +20,19 @@
 
 #include "../core/context.h"
 #include "../core/message.h"
+#include "../core/shapes2d.h"
 #include "../core/tessellate.h"
+#include "api_util.h"
 #include "processing.h"
+#include "shape_emit.h"
 
 using p3d::ctx;
+using p3d::api::num;
 
 namespace {
 
 constexpr float kMaxStrokeWeight = 1024;  // pixels; beyond, a line covers any window anyway
 constexpr size_t kMaxStyleStack = 64;     // PGraphics.STYLE_STACK_DEPTH
-
-std::string num(float v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", double(v));
-  return b;
-}
 
 const char* kindName(int kind) {
   switch (kind) {
@@ -70,6 +70,8 @@ void submit(std::shared_ptr<p3d::ImmediateGeometry> g, bool filled, glm::vec4 ma
   dc.material.ambient = maxAmbient;
   dc.lights = s.lights;
   dc.allTerms = !c.specialiseShaders;
+  dc.depthTest = s.depthTest;
+  dc.depthWrite = s.depthMask;
   dc.mesh = filled ? &g->fill : nullptr;
   dc.immediate = std::move(g);
   c.gfx().draw(dc);
@@ -107,8 +109,58 @@ void vertex(float x, float y, float z) {
                                     "): the coordinates must be finite numbers; this vertex is left out");
     return;
   }
-  const auto& m = s.material;
-  s.shape.vertices.push_back({{x, y, z}, s.normal, m.fill, m.stroke, m.ambient, s.strokeWeight});
+  s.shape.vertices.push_back(p3d::api::currentVertex(x, y, z));
+}
+
+namespace {
+// bezierVertex() and friends: P3D's bezierVertexCheck / curveVertexCheck, then the points with
+// the code of the first one (expanded at endShape()).
+bool curveAllowed(const char* call, bool needsVertex, std::initializer_list<float> v) {
+  auto& shape = ctx().state.shape;
+  if (!shape.open) {
+    p3d::warnOnce(std::string(call) + ":outside", std::string(call) + "(): called outside beginShape() and endShape(); ignored");
+    return false;
+  }
+  if (shape.kind != POLYGON) {
+    p3d::warnOnce(std::string(call) + ":kind", std::string(call) +
+                                                   "(): only in beginShape() or beginShape(POLYGON) (Processing "
+                                                   "stops the sketch here); ignored");
+    return false;
+  }
+  if (needsVertex && shape.vertices.empty()) {
+    p3d::warnOnce(std::string(call) + ":first", std::string(call) +
+                                                    "(): call vertex() once before it, for the curve's start; ignored");
+    return false;
+  }
+  return p3d::api::finiteArgs(call, v);
+}
+void addCoded(int code, std::initializer_list<glm::vec3> points) {
+  auto& vs = ctx().state.shape.vertices;
+  bool first = true;
+  for (const glm::vec3& p : points) {
+    vs.push_back(p3d::api::currentVertex(p.x, p.y, p.z));
+    vs.back().code = first ? code : p3d::kVertex;
+    first = false;
+  }
+  // (the points after the first carry kVertex but are consumed by the first's code)
+}
+}  // namespace
+
+void bezierVertex(float x2, float y2, float x3, float y3, float x4, float y4) {
+  bezierVertex(x2, y2, 0, x3, y3, 0, x4, y4, 0);
+}
+void bezierVertex(float x2, float y2, float z2, float x3, float y3, float z3, float x4, float y4, float z4) {
+  if (curveAllowed("bezierVertex", true, {x2, y2, z2, x3, y3, z3, x4, y4, z4}))
+    addCoded(p3d::kBezierVertex, {{x2, y2, z2}, {x3, y3, z3}, {x4, y4, z4}});
+}
+void quadraticVertex(float cx, float cy, float x3, float y3) { quadraticVertex(cx, cy, 0, x3, y3, 0); }
+void quadraticVertex(float cx, float cy, float cz, float x3, float y3, float z3) {
+  if (curveAllowed("quadraticVertex", true, {cx, cy, cz, x3, y3, z3}))
+    addCoded(p3d::kQuadraticVertex, {{cx, cy, cz}, {x3, y3, z3}});
+}
+void curveVertex(float x, float y) { curveVertex(x, y, 0); }
+void curveVertex(float x, float y, float z) {
+  if (curveAllowed("curveVertex", false, {x, y, z})) addCoded(p3d::kCurveVertex, {{x, y, z}});
 }
 
 void normal(float nx, float ny, float nz) {
@@ -133,8 +185,22 @@ void endShape(int mode) {
   }
   p3d::State::Shape shape = std::move(s.shape);
   s.shape = p3d::State::Shape{};
+  std::vector<p3d::State::ShapeVertex> vs = std::move(shape.vertices);
+  bool coded = false;
+  for (const auto& v : vs) coded = coded || v.code != p3d::kVertex;
+  if (coded) {  // POLYGON with curves: the polyline P3D tessellates, each point with its source's colours
+    std::vector<glm::vec3> pos;
+    std::vector<int> codes;
+    for (const auto& v : vs) pos.push_back(v.position), codes.push_back(v.code);
+    std::vector<p3d::State::ShapeVertex> out;
+    for (const p3d::CurvePoint& c : p3d::expandCurves(pos, codes, s.bezierDetail, s.curveDetail, s.curveTightness)) {
+      out.push_back(vs[c.source]);
+      out.back().position = c.position;
+      out.back().code = p3d::kVertex;
+    }
+    vs = std::move(out);
+  }
   const int kind = shape.kind;
-  const auto& vs = shape.vertices;
   const int n = int(vs.size());
   if (n < p3d::minimumVertices(kind)) {
     p3d::warnOnce(std::string("endShape:few:") + kindName(kind),
@@ -143,8 +209,23 @@ void endShape(int mode) {
                       "; nothing drawn");
     return;
   }
+  p3d::api::emitShape(vs, kind, shape.normalCalls == 0, mode == CLOSE, nullptr);
+}
+
+namespace p3d::api {
+
+State::ShapeVertex currentVertex(float x, float y, float z) {
+  const auto& s = ctx().state;
   const auto& m = s.material;
-  auto g = std::make_shared<p3d::ImmediateGeometry>();
+  return {{x, y, z}, s.normal, m.fill, m.stroke, m.ambient, s.strokeWeight};
+}
+
+void emitShape(const std::vector<State::ShapeVertex>& vs, int kind, bool autoNormals, bool close,
+               const std::vector<uint32_t>* edges) {
+  const auto& s = ctx().state;
+  const auto& m = s.material;
+  const int n = int(vs.size());
+  auto g = std::make_shared<ImmediateGeometry>();
   g->roundPoints = s.strokeCap == ROUND;
   std::vector<glm::vec3> pos(static_cast<size_t>(n));
   for (int i = 0; i < n; i++) pos[size_t(i)] = vs[size_t(i)].position;
@@ -155,24 +236,24 @@ void endShape(int mode) {
   glm::vec3 maxAmbient(0);
   bool filled = false;
   if (fillKind && m.hasFill) {
-    p3d::Mesh& mesh = g->fill;
-    mesh.triangles = p3d::shapeTriangles(kind, pos);
+    Mesh& mesh = g->fill;
+    mesh.triangles = shapeTriangles(kind, pos);
     std::vector<glm::vec3> normals;
-    if (shape.normalCalls == 0) {
-      glm::vec3 fallback = p3d::newellNormal(pos);
+    if (autoNormals) {
+      glm::vec3 fallback = newellNormal(pos);
       fallback = glm::length(fallback) > 0 ? glm::normalize(fallback) : glm::vec3(0, 0, 1);
       normals = p3d::autoNormals(pos, mesh.triangles, fallback);
     }
     for (int i = 0; i < n; i++) {
       const auto& v = vs[size_t(i)];
       pushXYZ(mesh.positions, v.position);
-      pushXYZ(mesh.normals, shape.normalCalls == 0 ? normals[size_t(i)] : v.normal);
+      pushXYZ(mesh.normals, autoNormals ? normals[size_t(i)] : v.normal);
       pushRGBA(g->colors, v.fill);
       pushXYZ(g->ambients, v.ambient);
       maxFill = glm::max(maxFill, v.fill);
       maxAmbient = glm::max(maxAmbient, v.ambient);
     }
-    if (m.shadingMethod == p3d::ShadingMethod::Flat) p3d::makeFlatCopy(*g);
+    if (m.shadingMethod == ShadingMethod::Flat) makeFlatCopy(*g);
     filled = !g->fill.triangles.empty();
   }
 
@@ -185,17 +266,20 @@ void endShape(int mode) {
         g->pointWeights.push_back(v.strokeWeight);
       }
     } else {
-      std::vector<uint32_t> edges = p3d::shapeEdges(kind, n, mode == CLOSE);
-      for (uint32_t i : edges) {
+      const std::vector<uint32_t> own = edges ? std::vector<uint32_t>() : shapeEdges(kind, n, close);
+      for (uint32_t i : edges ? *edges : own) {
         pushXYZ(g->linePositions, vs[i].position);
         pushRGBA(g->lineColors, vs[i].stroke);
         g->lineWeights.push_back(vs[i].strokeWeight);
       }
+      if (g->segmentCount() > 0) note2DStroke(s.strokeWeight);
     }
   }
   if (!filled && g->segmentCount() == 0 && g->pointCount() == 0) return;
   submit(std::move(g), filled, maxFill, maxAmbient);
 }
+
+}  // namespace p3d::api
 
 void line(float x1, float y1, float x2, float y2) { line(x1, y1, 0, x2, y2, 0); }
 
@@ -207,6 +291,7 @@ void line(float x1, float y1, float z1, float x2, float y2, float z2) {
     return;
   }
   if (!s.material.hasStroke) return;  // a line is all stroke
+  p3d::api::note2DStroke(s.strokeWeight);
   auto g = std::make_shared<p3d::ImmediateGeometry>();
   g->linePositions = {x1, y1, z1, x2, y2, z2};
   pushRGBA(g->lineColors, s.material.stroke);
@@ -248,6 +333,14 @@ void strokeWeight(float weight) {
   s.strokeWeight = weight;
 }
 
+void strokeJoin(int join) {
+  if (join != MITER && join != BEVEL && join != ROUND) {
+    p3d::warnOnce("strokeJoin:bad", "strokeJoin(" + std::to_string(join) + "): use MITER, BEVEL or ROUND; ignored");
+    return;
+  }
+  ctx().state.strokeJoin = join;  // kept (pushStyle() saves it); P3D's 3D strokes do not use it
+}
+
 void strokeCap(int cap) {
   if (cap != SQUARE && cap != ROUND && cap != PROJECT) {
     p3d::warnOnce("strokeCap:bad", "strokeCap(" + std::to_string(cap) + "): use SQUARE, PROJECT or ROUND; ignored");
@@ -279,7 +372,8 @@ void pushStyle() {
     p3d::warnOnce("pushStyle:overflow", "pushStyle(): too many calls (more than 64 without popStyle()); ignored");
     return;
   }
-  s.styleStack.push_back({s.material, s.strokeWeight, s.strokeCap});
+  s.styleStack.push_back({s.material, s.strokeWeight, s.strokeCap, s.strokeJoin, s.rectMode, s.ellipseMode,
+                          s.colorMode, s.text});
 }
 
 void popStyle() {
@@ -291,7 +385,13 @@ void popStyle() {
   bool setAmbient = s.material.setAmbient;  // PGraphicsOpenGL.popStyle keeps the flag as it is
   s.material = s.styleStack.back().material;
   s.material.setAmbient = setAmbient;
-  s.strokeWeight = s.styleStack.back().strokeWeight;
-  s.strokeCap = s.styleStack.back().strokeCap;
+  const auto& top = s.styleStack.back();
+  s.strokeWeight = top.strokeWeight;
+  s.strokeCap = top.strokeCap;
+  s.strokeJoin = top.strokeJoin;
+  s.rectMode = top.rectMode;
+  s.ellipseMode = top.ellipseMode;
+  s.colorMode = top.colorMode;
+  s.text = top.text;
   s.styleStack.pop_back();
 }

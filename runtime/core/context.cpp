@@ -6,6 +6,7 @@
 #include "png_io.h"
 
 extern int width, height, frameCount;  // processing.h globals (defined in api/environment.cpp)
+extern float frameRate;
 
 namespace p3d {
 
@@ -29,11 +30,53 @@ void Context::openIfNeeded() {
 Renderer& Context::gfx() {
   openIfNeeded();
   if (!frameBegun) beginFrame();
+  writeModifiedPixels();  // set() before this drawing comes first
+  pixelsLoaded = false;   // the drawing changes the picture
   return *renderer;
+}
+
+void Context::loadPixels() {
+  openIfNeeded();
+  if (!frameBegun) beginFrame();
+  if (pixelsLoaded) return;
+  Image img;
+  const size_t n = size_t(state.width) * size_t(state.height);
+  pixelBuffer.assign(n, 0xFF000000u);
+  if (!renderer->readPixels(img) || img.rgba.size() != n * 4) {
+    notice("loadPixels(): cannot read the picture back; pixels[] is black");
+  } else {
+    for (size_t i = 0; i < n; i++) {
+      const uint8_t* p = &img.rgba[4 * i];
+      pixelBuffer[i] = (uint32_t(p[3]) << 24) | (uint32_t(p[0]) << 16) | (uint32_t(p[1]) << 8) | p[2];
+    }
+  }
+  pixelsLoaded = true;
+}
+
+void Context::writeModifiedPixels() {
+  if (!pixelsModified) return;
+  pixelsModified = false;
+  Image img;
+  img.width = state.width;
+  img.height = state.height;
+  const size_t n = size_t(img.width) * size_t(img.height);
+  if (pixelBuffer.size() != n) return;
+  img.rgba.resize(n * 4);
+  for (size_t i = 0; i < n; i++) {
+    const uint32_t c = pixelBuffer[i];
+    uint8_t* p = &img.rgba[4 * i];
+    // The main canvas is opaque (PImage.set and PGraphics's RGB format): alpha is 255.
+    p[0] = uint8_t(c >> 16), p[1] = uint8_t(c >> 8), p[2] = uint8_t(c), p[3] = 255;
+  }
+  if (!renderer->writePixels(img))
+    warnOnce("updatePixels:renderer", "updatePixels(): " + renderer->description() +
+                                          " cannot take pixels; the picture is unchanged");
 }
 
 void Context::beginFrame() {
   openIfNeeded();
+  ::frameRate = float(1.0 / frameTimeAvg);
+  pixelsLoaded = false;
   state.beginFrame();
   renderer->counters = {};
   renderer->beginFrame(firstFrame, state.backgroundColor);
@@ -43,6 +86,7 @@ void Context::beginFrame() {
 
 void Context::endFrame() {
   if (!frameBegun) beginFrame();  // a frame that drew nothing still exists
+  writeModifiedPixels();
   renderer->endFrame();
   frameBegun = false;
 }
@@ -50,6 +94,7 @@ void Context::endFrame() {
 bool Context::save(const std::string& pattern, std::string& error) {
   Image img;
   openIfNeeded();  // reading back needs no frame in progress
+  if (frameBegun) writeModifiedPixels();
   const std::string path = insertFrame(pattern, ::frameCount);
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pfm") == 0) {  // floats (tests)
     FloatImage f;

@@ -43,6 +43,15 @@ class Context {
   bool specialiseShaders = true;
   bool cullHiddenBackFaces = true;
 
+  // loadPixels()/updatePixels()/get()/set() (api/pixels.cpp): the canvas as Processing's int[]
+  // pixels, 0xAARRGGBB, rows top to bottom. `pixelsLoaded`: the buffer is the picture as it is
+  // now (drawing anything clears it); `pixelsModified`: set() changed it, and it goes back onto
+  // the canvas before the next drawing, read-back or the end of the frame.
+  std::vector<uint32_t> pixelBuffer;
+  bool pixelsLoaded = false, pixelsModified = false;
+  void loadPixels();         // the picture into pixelBuffer (if not loaded)
+  void writeModifiedPixels();  // pixelBuffer onto the canvas (if modified)
+
   float targetFps = 60;
   double frameTimeAvg = 1.0 / 60;      // EMA of frame time (frameRate() = 1 / this)
   std::function<int()> millisSource;  // virtual clock headless, wall clock in a window

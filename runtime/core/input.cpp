@@ -10,9 +10,11 @@
 
 // The sketch-facing input globals (processing.h).
 int mouseX = 0, mouseY = 0, pmouseX = 0, pmouseY = 0, mouseButton = 0;
-bool mouseIsPressed = false;
+bool mousePressed = false;
+bool& mouseIsPressed = mousePressed;
 int key = 0, keyCode = 0;
-bool keyIsPressed = false;
+bool keyPressed = false;
+bool& keyIsPressed = keyPressed;
 
 namespace p3d {
 

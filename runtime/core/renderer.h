@@ -28,6 +28,9 @@ struct DrawCall {
   LightSet lights;          // lights.enabled == false: unlit (fill colour as is)
   bool cullBackFaces = false;  // safe only when the eye cannot see the inside (see shapes.cpp)
   bool allTerms = false;       // evaluate every term of every light, as Processing's one shader
+  // hint(DISABLE_DEPTH_TEST) / hint(DISABLE_DEPTH_MASK) (contract C4): test against the depth
+  // buffer (GL_LEQUAL, P3D's) and write it. Both true unless the sketch said otherwise.
+  bool depthTest = true, depthWrite = true;
   // beginShape()/line()/point(): geometry for this draw only (mesh, if set, points into its
   // `fill`; strokeMesh is null). Shared so that a recorded DrawCall keeps it alive.
   std::shared_ptr<const ImmediateGeometry> immediate;
@@ -82,6 +85,13 @@ class Renderer {
   virtual void drawGlyphs(const GlyphBatch& batch) = 0;
   // The picture so far, resolved from multisampling.
   virtual bool readPixels(Image& out) = 0;
+  // updatePixels() (contract C4): the picture replaced by `image` (w x h, rows top to bottom,
+  // alpha 255), each pixel into all its samples; depth untouched. Mid-frame, later draws go
+  // on top of it. False where unsupported (the API then says so once).
+  virtual bool writePixels(const Image& image) {
+    (void)image;
+    return false;
+  }
   // The same as floats (exact only with float colour buffers); false where unsupported.
   virtual bool readPixelsFloat(FloatImage& out) {
     (void)out;

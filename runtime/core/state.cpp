@@ -5,20 +5,9 @@
 
 namespace p3d {
 
-float quantize8(float v) {
-  // PGraphics.colorCalc: clamp to [0, max], x / max, then (int)(255 * x); all float32.
-  if (!(v > 0)) v = 0;  // also maps NaN to 0
-  if (v > 255) v = 255;
-  float x = v / 255.0f;
-  int byte = int(x * 255.0f);
-  return float(byte) / 255.0f;
-}
+float quantize8(float v) { return colorCalc(ColorMode{}, v, 255).r8(); }
 
-float lightChannel(float v) {
-  if (!(v > 0)) v = 0;
-  if (v > 255) v = 255;
-  return v / 255.0f;
-}
+float lightChannel(float v) { return colorCalc(ColorMode{}, v, 255).r; }
 
 void State::resize(int w, int h) {
   width = w;

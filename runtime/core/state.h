@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "color.h"
+
 namespace p3d {
 
 constexpr int kMaxLights = 8;  // PGL.MAX_LIGHTS
@@ -41,6 +43,10 @@ struct Material {
 };
 
 enum class LightKind { Ambient, Directional, Point, Spot };
+
+// What a beginShape() vertex is (PGraphics's vertex codes): a plain vertex, or the first
+// point of a bezierVertex() (3 points), quadraticVertex() (2) or a curveVertex().
+enum ShapeCode : int { kVertex = 0, kBezierVertex = 1, kQuadraticVertex = 2, kCurveVertex = 3 };
 
 // One light, frozen in eye space at the moment it was declared.
 struct Light {
@@ -86,6 +92,18 @@ struct State {
   glm::vec4 backgroundColor{204 / 255.0f, 204 / 255.0f, 204 / 255.0f, 1};
   TextStyle text;  // persists across frames, as in Processing
 
+  // --- styles that persist across frames (pushStyle() saves them) ---
+  ColorMode colorMode;          // colorMode(): RGB 0..255 by default
+  int rectMode = 0;             // processing.h CORNER
+  int ellipseMode = 3;          // CENTER
+  int strokeJoin = 8;           // MITER (P3D ignores it)
+  int bezierDetail = 20, curveDetail = 20;  // PGraphics defaults
+  float curveTightness = 0;
+  // --- hint() (persist across frames, as Processing's hints[]) ---
+  bool depthTest = true;        // DISABLE_DEPTH_TEST clears it
+  bool depthMask = true;        // DISABLE_DEPTH_MASK clears it
+  int renderer = 2;             // what size() asked for: P3D, or P2D / JAVA2D (drawn by P3D)
+
   // --- beginShape()/vertex()/line()/point() (api/vertex_shapes.cpp) ---
   float strokeWeight = 1;          // persists across frames (PGraphics default 1)
   int strokeCap = 2;               // processing.h ROUND (PGraphics default)
@@ -95,6 +113,7 @@ struct State {
     glm::vec4 fill, stroke;        // the fill and stroke current at this vertex() call
     glm::vec3 ambient;             // k_a at this vertex (follows fill until ambient())
     float strokeWeight;
+    int code = 0;                  // kVertex, or the first point of a curve (ShapeCode)
   };
   struct Shape {
     bool open = false;
@@ -105,7 +124,9 @@ struct State {
   struct Style {                   // pushStyle()/popStyle()
     Material material;
     float strokeWeight;
-    int strokeCap;
+    int strokeCap, strokeJoin, rectMode, ellipseMode;
+    ColorMode colorMode;
+    TextStyle text;
   };
   std::vector<Style> styleStack;
 

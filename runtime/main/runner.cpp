@@ -7,11 +7,13 @@
 
 // The sketch's callbacks are optional (weak) except draw(); the linker fills in null for any
 // the sketch leaves out. Declared before processing.h so the weak attribute sticks.
+// (processing.h renames the callbacks keyPressed() and mousePressed() to p3d_keyPressed() and
+// p3d_mousePressed(), so that keyPressed and mousePressed can also be variables.)
 __attribute__((weak)) void setup();
-__attribute__((weak)) void keyPressed();
+__attribute__((weak)) void p3d_keyPressed();
 __attribute__((weak)) void keyReleased();
 __attribute__((weak)) void keyTyped();
-__attribute__((weak)) void mousePressed();
+__attribute__((weak)) void p3d_mousePressed();
 __attribute__((weak)) void mouseReleased();
 __attribute__((weak)) void mouseMoved();
 __attribute__((weak)) void mouseDragged();
@@ -144,8 +146,8 @@ int main(int argc, char** argv) {
     c.specialiseShaders = !(p == "1" || p == "shader");
     c.cullHiddenBackFaces = !(p == "1" || p == "cull");
   }
-  c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
-                 mousePressed, mouseReleased, mouseMoved, mouseDragged};
+  c.callbacks = {setup, draw, p3d_keyPressed, keyReleased, keyTyped,
+                 p3d_mousePressed, mouseReleased, mouseMoved, mouseDragged};
   // A context can fail late: the library loads but gives no context, or one too old for
   // GL 3.3. Each failure falls back one step (window -> headless; OSMesa -> EGL when no
   // backend was asked for), with one notice saying why; the last one is an error (exit 1).

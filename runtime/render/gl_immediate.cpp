@@ -70,7 +70,7 @@ bool sameUniforms(const DrawCall& a, const DrawCall& b) {
       m.shadingMethod != n.shadingMethod)
     return false;
   if (a.projection != b.projection || a.allTerms != b.allTerms || a.lights.enabled != b.lights.enabled ||
-      a.lights.count != b.lights.count)
+      a.lights.count != b.lights.count || a.depthTest != b.depthTest || a.depthWrite != b.depthWrite)
     return false;
   for (int i = 0; i < a.lights.count; i++)
     if (!sameLight(a.lights.light[size_t(i)], b.lights.light[size_t(i)])) return false;
@@ -170,6 +170,7 @@ void ImmediateDrawer::flush() {
 
 void ImmediateDrawer::drawNow(const DrawCall& dc) {
   const ImmediateGeometry& g = *dc.immediate;
+  DepthState depth(dc);
   if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) drawFill(dc);
   if (g.segmentCount() > 0 || g.pointCount() > 0) {
     auto use = [&](const Program& p) {

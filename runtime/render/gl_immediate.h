@@ -21,6 +21,27 @@
 
 namespace p3d {
 
+// hint(DISABLE_DEPTH_TEST) / hint(DISABLE_DEPTH_MASK): a draw's depth test and depth writes
+// (DrawCall::depthTest, depthWrite), put back to P3D's defaults (test on, writes on) when it
+// is done, so that clears and the next draw start from them.
+class DepthState {
+ public:
+  explicit DepthState(const DrawCall& dc) : changed_(!dc.depthTest || !dc.depthWrite) {
+    if (!dc.depthTest) glDisable(GL_DEPTH_TEST);
+    if (!dc.depthWrite) glDepthMask(GL_FALSE);
+  }
+  ~DepthState() {
+    if (!changed_) return;
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+  }
+  DepthState(const DepthState&) = delete;
+  DepthState& operator=(const DepthState&) = delete;
+
+ private:
+  bool changed_;
+};
+
 class ImmediateDrawer {
  public:
   ~ImmediateDrawer();

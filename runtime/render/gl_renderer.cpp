@@ -205,6 +205,9 @@ class GLRenderer final : public Renderer {
     glDeleteFramebuffers(1, &cpuFbo_);
     glDeleteTextures(1, &cpuTexture_);
     cpuFbo_ = cpuTexture_ = 0;
+    glDeleteFramebuffers(1, &pixelsFbo_);
+    glDeleteTextures(1, &pixelsTexture_);
+    pixelsFbo_ = pixelsTexture_ = 0;
     drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
@@ -274,7 +277,9 @@ class GLRenderer final : public Renderer {
     const Material& m = dc.material;
     counters.drawCalls++;
     SphereRaycaster& fast = gl_->fast;
-    if (fast.enabled() && fast.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
+    const bool plainDepth = dc.depthTest && dc.depthWrite;  // the ray caster assumes both
+    if (plainDepth && fast.enabled() && fast.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
+    DepthState depth(dc);
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = gl_->shaders.fill(dc);
@@ -317,6 +322,36 @@ class GLRenderer final : public Renderer {
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
     return readResolved(GL_RGBA, GL_UNSIGNED_BYTE, 4, out.rgba.data());
+  }
+
+  // updatePixels(): the picture into a texture of the colour format (rows flipped: GL's count
+  // from the bottom), blitted over the draw buffer, which replicates each pixel into its
+  // samples (as uploadCpuPicture does).
+  bool writePixels(const Image& img) override {
+    if (img.width != w_ || img.height != h_ || img.rgba.size() != size_t(w_) * h_ * 4) return false;
+    if (cpuPending_) switchToGl();
+    needGl();
+    gl_->immediate.flush();
+    if (!pixelsFbo_) {
+      glGenTextures(1, &pixelsTexture_);
+      glBindTexture(GL_TEXTURE_2D, pixelsTexture_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glGenFramebuffers(1, &pixelsFbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, pixelsFbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, pixelsTexture_, 0);
+    }
+    const size_t row = size_t(w_) * 4;
+    std::vector<uint8_t> rows(img.rgba.size());
+    for (int y = 0; y < h_; y++) std::memcpy(&rows[size_t(h_ - 1 - y) * row], &img.rgba[size_t(y) * row], row);
+    glBindTexture(GL_TEXTURE_2D, pixelsTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, pixelsFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    pictureOnCpu_ = false;
+    return glGetError() == GL_NO_ERROR;
   }
 
   bool readPixelsFloat(FloatImage& out) override {
@@ -404,7 +439,7 @@ class GLRenderer final : public Renderer {
 
   bool drawOnCpu(const DrawCall& dc) {
     const Material& m = dc.material;
-    if (dc.immediate || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
+    if (dc.immediate || !dc.depthTest || !dc.depthWrite || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
         !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod != ShadingMethod::Gouraud))
       return false;
     // The replay needs the recorded meshes alive. The sphere cache (core/mesh.h) keeps the
@@ -487,6 +522,7 @@ class GLRenderer final : public Renderer {
   }
 
   GLuint cpuFbo_ = 0, cpuTexture_ = 0;
+  GLuint pixelsFbo_ = 0, pixelsTexture_ = 0;  // updatePixels()'s picture (writePixels)
   bool cpuFrames_ = false;     // P3D_FAST lets it
   bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
   bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)

@@ -98,11 +98,14 @@ void draw() {
       sphere(50);
       break;
     // fill out of range clamps, NaN -> 0
-    case 't': lights(); fill(-50); sphere(50); break;
+    // (float levels: clamped silently. Whole numbers follow colorCalc(int)'s rule: cases 7, 8.)
+    case 't': lights(); fill(-50.0f); sphere(50); break;
     case 'u': lights(); fill(0); sphere(50); break;
-    case 'v': lights(); fill(300); sphere(50); break;
+    case 'v': lights(); fill(300.0f); sphere(50); break;
     case 'w': lights(); fill(255); sphere(50); break;
     case 'x': lights(); fill(NAN); sphere(50); break;
+    case '7': lights(); fill(300); sphere(50); break;  // 0x0000012C: alpha 0, nothing drawn
+    case '8': lights(); fill(-50); sphere(50); break;  // 0xFFFFFFCE: opaque, near white
     // shininess 0 (pow(0,0) = 1), 1, negative, negative from map(mouseX)
     case 'y': specularLights(); shininess(0); sphere(50); break;
     case 'A': specularLights(); shininess(1); sphere(50); break;

@@ -43,6 +43,7 @@ run dirzero 5 n
 run light9 5 p; run light8 5 q
 run falloff0 5 r; run falloff1 5 s
 run fillneg 5 t; run fill0 5 u; run fill300 5 v; run fill255 5 w; run fillnan 5 x
+run fill300int 5 7; run fillnegint 5 8
 run shine0 5 y; run shine1 5 A; run shineneg 5 B
 run shinemouse 5 C "" --mouse -500,0
 run popmatrix 5 D
@@ -113,10 +114,14 @@ check "8 lights: no message" 'quiet light8'
 check "lightFalloff(0,0,0) == lightFalloff(1,0,0)" 'same falloff0 falloff1 && differs falloff1 bg'
 check "lightFalloff(0,0,0): one message" 'once falloff0 "lightFalloff(0.000000, 0.000000, 0.000000): the coefficients must be >= 0 and not all 0; using (1, 0, 0)"'
 
-# fill (PGraphics.colorCalc clamps silently; NaN -> 0)
-check "fill(-50) == fill(0)" 'same fillneg fill0 && quiet fillneg'
-check "fill(300) == fill(255)" 'same fill300 fill255 && quiet fill300'
-check "fill(NAN) == fill(0)" 'same fillnan fill0 && quiet fillnan'
+# fill (PGraphics.colorCalc(float) clamps silently; NaN -> 0 with one message)
+check "fill(-50.0) == fill(0)" 'same fillneg fill0 && quiet fillneg'
+check "fill(300.0) == fill(255)" 'same fill300 fill255 && quiet fill300'
+check "fill(NAN) == fill(0), one message" 'same fillnan fill0 && once fillnan "fill(nan): colour values must be numbers; NaN counts as 0"'
+# fill(int): colorCalc(int)'s rule. 300 has no alpha bits and is above 255: the packed colour
+# 0x0000012C, alpha 0 (nothing drawn, one message); -50 is 0xFFFFFFCE, an opaque colour.
+check "fill(300) (an int): nothing drawn, one message" 'same fill300int bg && once fill300int "fill(300): a whole number above the colorMode() maximum (255) is a packed colour 0x0000012C with alpha 0"'
+check "fill(-50) (an int): the packed colour 0xFFFFFFCE, drawn" 'differs fillnegint bg && ! same fillnegint fill0 && quiet fillnegint'
 check "fill(0) sphere is drawn (black on grey, not background)" 'differs fill0 bg'
 
 # shininess
