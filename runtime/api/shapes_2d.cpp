@@ -178,9 +178,12 @@ void arc(float a, float b, float c, float d, float start, float stop, int mode) 
   if (start < 0) {
     if (start > -100 * TWO_PI) {
       while (start < 0) start += TWO_PI, stop += TWO_PI;
-    } else {
-      const float turns = std::ceil(-start / TWO_PI);
-      start += turns * TWO_PI, stop += turns * TWO_PI;
+    } else {  // (Processing would loop here for good: TWO_PI no longer changes such a float)
+      const double span = double(stop) - double(start);
+      double s0 = std::fmod(double(start), double(TWO_PI));  // exact
+      if (s0 < 0) s0 += double(TWO_PI);
+      start = float(s0);
+      stop = float(s0 + std::fmin(span, 2 * double(TWO_PI)));
     }
   }
   if (stop - start > TWO_PI) stop = start + TWO_PI;

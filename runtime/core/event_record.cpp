@@ -55,6 +55,8 @@ std::string EventRecorder::format(const InputEvent& e, int mx, int my) {
         line += "  # keyCode " + std::to_string(e.keyCode) + " in the window, " + std::to_string(code) + " replayed";
       return line;
     }
+    case EventType::MouseWheel:
+      return "wheel " + std::to_string(e.wheel);
     case EventType::Save:
       return "";
   }

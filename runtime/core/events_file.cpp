@@ -87,13 +87,21 @@ bool parseEvents(const std::string& text, const std::string& name,
         se.event.type = EventType::KeyUp;
         out.push_back(se);
       }
+    } else if (what == "wheel") {
+      if (!args(1, 1, "wheel N")) return false;
+      long n;
+      if (!parseWholeNumber(w[2], n) || n < -1000000 || n > 1000000)
+        return fail("wheel needs a whole number of notches (positive: towards the user), got '" + w[2] + "'");
+      e.type = EventType::MouseWheel;
+      e.wheel = int(n);
+      out.push_back(se);
     } else if (what == "save") {
       if (!args(1, 1, "save PATH")) return false;
       e.type = EventType::Save;
       e.path = w[2];
       out.push_back(se);
     } else {
-      return fail("unknown event '" + what + "' (mouse, press, release, key, keydown, keyup, save)");
+      return fail("unknown event '" + what + "' (mouse, press, release, wheel, key, keydown, keyup, save)");
     }
   }
   return true;

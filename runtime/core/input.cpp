@@ -21,6 +21,7 @@ namespace p3d {
 namespace {
 struct InputMemory {
   int emouseX = 0, emouseY = 0;  // position of the last MOVE/DRAG event (pmouse in handlers)
+  bool draggedSincePress = false;  // no mouseClicked() after a drag
   int dmouseX = 0, dmouseY = 0;  // what the last draw() saw
   bool firstMouse = true;
   std::vector<std::pair<int, int>> held;  // (keyCode, key) pairs currently down
@@ -94,9 +95,19 @@ void deliver(const InputEvent& e) {
         mem.dmouseY = mouseY;
         mem.firstMouse = false;
       }
-      if (e.type == EventType::MousePress) call(cb.mousePressed);
-      else if (e.type == EventType::MouseRelease) call(cb.mouseReleased);
-      else call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved);
+      if (e.type == EventType::MousePress) {
+        mem.draggedSincePress = false;
+        call(cb.mousePressed);
+      } else if (e.type == EventType::MouseRelease) {
+        call(cb.mouseReleased);
+        // A press and release with no drag between them is also a click (after mouseReleased,
+        // as in Processing). mouseClicked() is declared weak in processing.h: null if absent.
+        void (*const clicked)() = mouseClicked;
+        if (!mem.draggedSincePress && clicked) clicked();
+      } else {
+        if (mouseIsPressed) mem.draggedSincePress = true;
+        call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved);
+      }
       if (motion) {
         mem.emouseX = mouseX;
         mem.emouseY = mouseY;
@@ -129,6 +140,10 @@ void deliver(const InputEvent& e) {
       call(cb.keyReleased);
       break;
     }
+    case EventType::MouseWheel:
+      // mouseWheel(MouseEvent) is declared weak in processing.h: null if the sketch has none.
+      if (mouseWheel) mouseWheel(MouseEvent(e.wheel, mouseX, mouseY, mouseButton));
+      break;
     case EventType::Save:
       break;
   }

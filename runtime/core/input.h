@@ -9,7 +9,7 @@
 
 namespace p3d {
 
-enum class EventType { MouseMove, MousePress, MouseRelease, KeyDown, KeyUp, Save };
+enum class EventType { MouseMove, MousePress, MouseRelease, KeyDown, KeyUp, Save, MouseWheel };
 
 struct InputEvent {
   EventType type = EventType::MouseMove;
@@ -17,6 +17,7 @@ struct InputEvent {
   int button = 0;         // LEFT / RIGHT / CENTER (press, release)
   int key = 0;            // character, or CODED
   int keyCode = 0;        // java.awt key code
+  int wheel = 0;          // MouseWheel: notches, > 0 towards the user (MouseEvent.getCount())
   std::string path;       // Save
 };
 

@@ -10,8 +10,8 @@
 //   void draw()  { background(32); lights(); translate(width / 2, height / 2, 0); sphere(100); }
 //
 // draw() is required; setup(), keyPressed(), keyReleased(), keyTyped(), mousePressed(),
-// mouseReleased(), mouseMoved(), mouseDragged() and mouseWheel() are optional. The runtime
-// provides main().
+// mouseReleased(), mouseClicked(), mouseMoved(), mouseDragged() and mouseWheel() are optional.
+// The runtime provides main().
 //
 // Everything here lives in the global namespace on purpose: sketches read like Processing.
 // Nothing in this header pulls in GL, GLFW or OSMesa.
@@ -46,8 +46,8 @@
 // followed by "(", and leave every other use to the variable. frameRate works the same way:
 // frameRate(30) sets the rate, frameRate reads it (frameRate() reads it too).
 // ---------------------------------------------------------------------------------------------
-#define mousePressed() p3d_mousePressed()
-#define keyPressed() p3d_keyPressed()
+#define mousePressed(...) p3d_mousePressed(__VA_ARGS__)
+#define keyPressed(...) p3d_keyPressed(__VA_ARGS__)
 #define frameRate(...) p3d_frameRate(__VA_ARGS__)
 
 void setup();
@@ -59,8 +59,21 @@ void mousePressed();
 void mouseReleased();
 void mouseMoved();
 void mouseDragged();
+// Also optional, and declared weak so that the runtime can tell whether the sketch has them:
 class MouseEvent;
+__attribute__((weak)) void mouseClicked();  // after mouseReleased(), when the mouse did not drag
 __attribute__((weak)) void mouseWheel(MouseEvent event);  // see "Input"
+// The other MouseEvent / KeyEvent forms of Processing's callbacks are not available: a sketch
+// that defines one fails to build here, on the line below that says what to write instead.
+class KeyEvent;
+void p3d_mousePressed(MouseEvent) = delete;  // write void mousePressed() { ... }: read mouseX, mouseY, mouseButton
+void mouseReleased(MouseEvent) = delete;     // write void mouseReleased() { ... }: read mouseX, mouseY, mouseButton
+void mouseClicked(MouseEvent) = delete;      // write void mouseClicked() { ... }: read mouseX, mouseY, mouseButton
+void mouseMoved(MouseEvent) = delete;        // write void mouseMoved() { ... }: read mouseX, mouseY
+void mouseDragged(MouseEvent) = delete;      // write void mouseDragged() { ... }: read mouseX, mouseY
+void p3d_keyPressed(KeyEvent) = delete;      // write void keyPressed() { ... }: read key and keyCode
+void keyReleased(KeyEvent) = delete;         // write void keyReleased() { ... }: read key and keyCode
+void keyTyped(KeyEvent) = delete;            // write void keyTyped() { ... }: read key
 
 // ---------------------------------------------------------------------------------------------
 // Types and constants (PConstants)

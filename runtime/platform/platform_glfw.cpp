@@ -89,6 +89,7 @@ class GlfwPlatform final : public Platform {
       if (action == GLFW_PRESS) self(win)->reportIfSwallowed(x, y);  // a click where a move got lost
       self(win)->pushMouse(action == GLFW_PRESS ? EventType::MousePress : EventType::MouseRelease, x, y, b);
     });
+    glfwSetScrollCallback(window_, [](GLFWwindow* win, double, double dy) { self(win)->onScroll(dy); });
     glfwSetKeyCallback(window_, [](GLFWwindow* win, int k, int, int action, int) {
       self(win)->onKey(k, action);
     });
@@ -161,6 +162,20 @@ class GlfwPlatform final : public Platform {
     e.button = button;
     pending_.push_back(e);
   }
+
+  // mouseWheel(): GLFW's offset is +1 a notch away from the user; Processing's getCount() is
+  // +1 towards the user. Touchpads send fractions: they add up to whole notches.
+  void onScroll(double dy) {
+    wheelRest_ -= dy;
+    const int notches = int(wheelRest_);  // towards zero
+    if (notches == 0) return;
+    wheelRest_ -= notches;
+    InputEvent e;
+    e.type = EventType::MouseWheel;
+    e.wheel = notches;
+    pending_.push_back(e);
+  }
+  double wheelRest_ = 0;
 
   void onKey(int k, int action) {
     // A character belongs only to the key press just before it (GLFW sends both for one

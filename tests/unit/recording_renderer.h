@@ -7,6 +7,7 @@
 #include "core/context.h"
 #include "core/input.h"
 #include "core/message.h"
+#include "processing.h"
 
 namespace p3d::fake {
 
@@ -19,9 +20,22 @@ class RecordingRenderer : public Renderer {
   void clear(glm::vec4) override { clears++; }
   void draw(const DrawCall& dc) override { draws.push_back(dc); }
   void drawGlyphs(const GlyphBatch& b) override { glyphs.push_back(b); }
+  // The picture: what writePixels() last put there (updatePixels()), else 1x1 black as before
+  // (a test that reads pixels sets `picture` to the sketch's size first).
+  Image picture;
+  int pixelWrites = 0;
   bool readPixels(Image& out) override {
+    if (picture.width > 0) {
+      out = picture;
+      return true;
+    }
     out.width = out.height = 1;
     out.rgba = {0, 0, 0, 255};
+    return true;
+  }
+  bool writePixels(const Image& img) override {
+    picture = img;
+    pixelWrites++;
     return true;
   }
   void endFrame() override { frames++; }
