@@ -6,11 +6,15 @@
 # sketches/<name>/<name>.cpp becomes build/bin/<name> with no edit here.
 cmake_minimum_required(VERSION 3.18)
 project(p3d LANGUAGES C CXX)
+# The repository's own build, or a part of a student's project (FetchContent, add_subdirectory):
+# then only the runtime and p3d_add_sketch(), not the repository's sketches and tests.
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" P3D_TOP_LEVEL)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # build/compile_commands.json, for editors
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(P3D_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -40,7 +44,7 @@ set(P3D_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
 # --- GL loader (glad 2, generated offline: see runtime/third_party/glad/README.md) --------------
 add_library(glad STATIC runtime/third_party/glad/src/gl.c)
-target_include_directories(glad PUBLIC runtime/third_party/glad/include)
+target_include_directories(glad PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/third_party/glad/include>)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
@@ -50,24 +54,25 @@ string(REPLACE ";" "|" P3D_SHADER_LIST "${P3D_SHADERS}")
 add_custom_command(
   OUTPUT ${P3D_SHADER_HEADER}
   COMMAND ${CMAKE_COMMAND} -DOUT=${P3D_SHADER_HEADER} -DFILES=${P3D_SHADER_LIST}
-          -P ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+          -P ${PROJECT_SOURCE_DIR}/runtime/render/embed_shaders.cmake
   DEPENDS ${P3D_SHADERS} runtime/render/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
 # --- p3d_core: the Processing API and its state; no GL, no window (unit-testable) --------------
 file(GLOB P3D_CORE_SOURCES CONFIGURE_DEPENDS runtime/core/*.cpp runtime/api/*.cpp)
 add_library(p3d_core STATIC ${P3D_CORE_SOURCES})
-target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
+target_include_directories(p3d_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>
+                           $<INSTALL_INTERFACE:include> PRIVATE runtime)
 target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG Freetype::Freetype)
 target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
 # --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
 file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)
 if(NOT OSMESA_FOUND)
-  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
+  list(REMOVE_ITEM P3D_GL_SOURCES ${PROJECT_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
 endif()
 if(NOT EGL_FOUND)
-  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
+  list(REMOVE_ITEM P3D_GL_SOURCES ${PROJECT_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
 endif()
 add_library(p3d_gl STATIC ${P3D_GL_SOURCES} ${P3D_SHADER_HEADER})
 target_include_directories(p3d_gl PRIVATE runtime ${CMAKE_BINARY_DIR}/generated)
@@ -126,11 +131,15 @@ function(p3d_add_sketches dir)
   endforeach()
 endfunction()
 
-p3d_add_sketches(${CMAKE_SOURCE_DIR}/sketches)
-p3d_add_sketches(${CMAKE_SOURCE_DIR}/examples)
-add_subdirectory(runtime/tools)
+if(P3D_TOP_LEVEL)
+  p3d_add_sketches(${PROJECT_SOURCE_DIR}/sketches)
+  p3d_add_sketches(${PROJECT_SOURCE_DIR}/examples)
+  add_subdirectory(runtime/tools)
 
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
 endif()
+
+include(cmake/P3dInstall.cmake)  # cmake --install: find_package(p3d) for a student's project

@@ -1,10 +1,75 @@
 #!/usr/bin/env bash
 # Builds the project and runs one sketch: ./run.sh [sketch] [sketch flags...]
 # With a working display you get a window; without one the sketch runs headless and writes a PNG.
+#
+#   ./run.sh shininess                  a sketch of the repository, by name
+#   ./run.sh path/to/MySketch           a sketch folder anywhere (MySketch.pde and its tabs, or
+#   ./run.sh path/to/MySketch/MySketch.pde   MySketch.cpp), built in build/run/
+#   ./run.sh --watch SKETCH [flags]     rebuild when one of the sketch's files is saved and restart
+#                                       its window at the same place (Processing's Run button)
 set -euo pipefail
 cd "$(dirname "$0")"
+root=$(pwd)
+watch=0
+if [ "${1:-}" = --watch ]; then watch=1; shift; fi
 sketch="${1:-shininess}"; shift || true
 scripts/deps.sh build
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)" --target "$sketch"
-exec "build/bin/$sketch" "$@"
+
+# A path (a folder, or a .pde/.cpp file in its folder): built out of the tree, build/run/NAME.
+if [ -d "$sketch" ] || [[ "$sketch" == *.pde || "$sketch" == *.cpp ]]; then
+  folder=$(cd "$(dirname "$sketch")" && pwd)/$(basename "$sketch")
+  [ -d "$sketch" ] || folder=$(dirname "$folder")
+  folder=${folder%/}
+  name=$(basename "$folder")
+  if [ ! -f "$folder/$name.pde" ] && [ ! -f "$folder/$name.cpp" ]; then
+    echo "run.sh: $folder has no $name.pde (a Processing sketch lives in a folder of its own name)" >&2
+    exit 2
+  fi
+  target="run_$name" exe="$root/build/run/$name" watched=("$folder")
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DP3D_SKETCH="$folder" >/dev/null
+else
+  target=$sketch exe="$root/build/bin/$sketch" watched=()
+  for f in sketches/$sketch.cpp sketches/$sketch examples/$sketch tests/sketches/$sketch.cpp; do
+    [ -e "$f" ] && watched+=("$f")
+  done
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+build() { cmake --build build -j"$(nproc)" --target "$target"; }
+
+if [ $watch -eq 0 ]; then
+  build
+  exec "$exe" "$@"
+fi
+
+# --watch: poll the sketch's files; on a change rebuild, and only when that works replace the
+# running window by the new one, moved to where the old one was (xdotool, when there is one).
+[ ${#watched[@]} -gt 0 ] || { echo "run.sh: --watch: no files of '$sketch' to watch" >&2; exit 2; }
+state() { find "${watched[@]}" -maxdepth 1 -type f \( -name '*.pde' -o -name '*.cpp' -o -name '*.h' \) -printf '%p %T@\n' | sort; }
+window_of() { timeout 5 xdotool search --sync --onlyvisible --pid "$1" 2>/dev/null | head -1; }
+pid=""
+start() {
+  "$exe" "$@" &
+  pid=$!
+}
+stop() { [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null || true; }
+trap 'stop; exit 0' INT TERM
+last=$(state)
+build && start "$@" || echo "run.sh: --watch: fix the error and save; waiting for a change" >&2
+while true; do
+  sleep 0.3
+  now=$(state)
+  [ "$now" = "$last" ] && continue
+  last=$now
+  echo "run.sh: --watch: a change; rebuilding $target" >&2
+  if ! build; then
+    echo "run.sh: --watch: the build failed; the old window stays (fix and save again)" >&2
+    continue
+  fi
+  x="" y=""
+  if [ -n "$pid" ] && command -v xdotool >/dev/null && [ -n "${DISPLAY:-}" ]; then
+    if wid=$(window_of "$pid") && [ -n "$wid" ]; then eval "$(xdotool getwindowgeometry --shell "$wid" | grep -E '^[XY]=')"; x=$X y=$Y; fi
+  fi
+  stop
+  start "$@"
+  if [ -n "$x" ] && wid=$(window_of "$pid") && [ -n "$wid" ]; then xdotool windowmove "$wid" "$x" "$y" 2>/dev/null || true; fi
+done

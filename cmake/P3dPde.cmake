@@ -17,7 +17,14 @@ target_compile_options(pde2cpp PRIVATE ${P3D_WARNINGS})
 file(GLOB P3D_JAVA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/../runtime/java/*.cpp)
 add_library(p3d_java STATIC ${P3D_JAVA_SOURCES})
 target_link_libraries(p3d_java PUBLIC p3d_core)
+target_include_directories(p3d_java PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../runtime)
 target_compile_options(p3d_java PRIVATE ${P3D_WARNINGS} PUBLIC -fwrapv)
+
+# The names a project outside uses (cmake/P3dSketch.cmake), also in this tree and under FetchContent.
+add_library(p3d::p3d ALIAS p3d)
+add_library(p3d::java ALIAS p3d_java)
+add_executable(p3d::pde2cpp ALIAS pde2cpp)
+include(${CMAKE_CURRENT_LIST_DIR}/P3dSketch.cmake)
 
 # One precompiled header for every translated sketch (a sketch reuses it: same flags).
 set(P3D_PDE_PCH_SOURCE ${CMAKE_BINARY_DIR}/generated/pde_pch.cpp)
@@ -62,3 +69,20 @@ function(p3d_add_pde_sketchbook folder)
     endif()
   endforeach()
 endfunction()
+
+# A sketch folder outside the repository (./run.sh path/to/MySketch sets this): built as
+# build/run/<Name> from <Name>.pde (and its tabs) or <Name>.cpp (and the .cpp beside it).
+set(P3D_SKETCH "" CACHE PATH "A sketch folder anywhere, built as build/run/<Name> (run.sh sets it)")
+if(P3D_SKETCH AND IS_DIRECTORY ${P3D_SKETCH})
+  get_filename_component(p3d_run_name ${P3D_SKETCH} NAME)
+  if(EXISTS ${P3D_SKETCH}/${p3d_run_name}.pde)
+    p3d_add_pde_sketch(run_${p3d_run_name} ${P3D_SKETCH} OUTPUT_NAME ${p3d_run_name}
+                       OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/run)
+  elseif(EXISTS ${P3D_SKETCH}/${p3d_run_name}.cpp)
+    file(GLOB p3d_run_srcs CONFIGURE_DEPENDS ${P3D_SKETCH}/*.cpp)
+    add_executable(run_${p3d_run_name} ${p3d_run_srcs})
+    target_link_libraries(run_${p3d_run_name} PRIVATE p3d)
+    set_target_properties(run_${p3d_run_name} PROPERTIES OUTPUT_NAME ${p3d_run_name}
+                          RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/run)
+  endif()
+endif()

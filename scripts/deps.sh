@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages this project needs, only those that are missing.
 # Non-interactive; waits for the dpkg lock instead of failing when another apt is running.
-# Usage: scripts/deps.sh [build|test|fuzz]   (test adds Xvfb, xdotool, ImageMagick, xprop and
+# Usage: scripts/deps.sh [build|test|fuzz]   (test adds Xvfb, xdotool, ImageMagick, xprop,
+# OpenJDK 17 (the .pde tests compare with what Java prints) and
 # Xlib's headers (the close-button helper) for the window tests; fuzz adds clang and its
 # libFuzzer runtime)
 set -euo pipefail
@@ -10,7 +11,7 @@ want=(build-essential cmake pkg-config
       libglfw3-dev libglm-dev libosmesa6-dev libegl-dev libegl-mesa0 libpng-dev libgtest-dev
       libfreetype-dev fonts-dejavu-core)
 case "${1:-build}" in
-  test) want+=(xvfb xauth xdotool imagemagick x11-utils libx11-dev) ;;
+  test) want+=(xvfb xauth xdotool imagemagick x11-utils libx11-dev openjdk-17-jdk-headless) ;;
   fuzz) want+=(clang libclang-rt-14-dev) ;;
 esac
 

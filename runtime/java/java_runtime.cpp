@@ -80,7 +80,9 @@ std::string arrayText(const char* code, const void* identity) {
   return std::string(code) + std::string(buf);
 }
 
-void printLine(const String& s) { println(s.utf8()); }
+void printLine(const String& s) { ::println(s.utf8()); }
+void println(const String& s) { ::println(s.utf8()); }
+void print(const String& s) { ::print(s.utf8()); }
 
 // ---- IntList / FloatList / StringList ---------------------------------------------------------------
 template <class N>

@@ -3,12 +3,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/java_number.h"
 #include "pde/java.h"
 
 namespace pde {
 
-std::string javaFloatText(float v);  // java_format.cpp
-std::string javaDoubleText(double v);
+String floatToString(float v) { return String(p3d::javaFloatText(v)); }
+String doubleToString(double v) { return String(p3d::javaDoubleText(v)); }
 
 // ---- UTF-8 <-> UTF-16 -----------------------------------------------------------------------
 std::u16string utf16(const std::string& s) {

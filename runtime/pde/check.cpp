@@ -10,7 +10,7 @@ namespace pde2cpp {
 
 namespace {
 const char* const kCallbacks[] = {"setup", "draw", "settings", "keyPressed", "keyReleased", "keyTyped",
-                                  "mousePressed", "mouseReleased", "mouseMoved", "mouseDragged"};
+                                  "mousePressed", "mouseReleased", "mouseMoved", "mouseDragged", "mouseClicked"};
 }
 
 bool Model::has(const char* callback) const {
@@ -317,12 +317,16 @@ void Checker::declareMembers() {
     m_.userFuncs.push_back(f);
     m_.sketchFuncs.insert({f->name, f});
     for (const char* cb : kCallbacks)
-      if (f->name == cb && f->params.empty()) {
-        f->isCallback = true;
-        if (f->ret->kind != Type::Void) d_.error(md->pos, f->name + "() must return void (Processing calls it)");
-      }
-    if (f->name == "mouseWheel" || f->name == "mouseClicked" || f->name == "mouseExited" || f->name == "mouseEntered")
-      d_.warning(md->pos, f->name + "() is not called by this runtime (yet): the sketch runs without it");
+      if (f->name == cb && f->params.empty()) f->isCallback = true;
+    if (f->name == "mouseWheel" && f->params.size() == 1 && f->params[0]->kind == Type::Lib &&
+        f->params[0]->lib->name == "MouseEvent")
+      f->isCallback = true;
+    if (f->isCallback && f->ret->kind != Type::Void) d_.error(md->pos, f->name + "() must return void (Processing calls it)");
+    if (!f->isCallback && f->params.size() == 1 && f->params[0]->kind == Type::Lib && f->params[0]->lib->name == "MouseEvent")
+      d_.error(md->pos, f->name + "(MouseEvent): write void " + f->name + "() { ... } and read mouseX, mouseY and mouseButton "
+                        "(only mouseWheel takes the event here)");
+    if (f->name == "mouseExited" || f->name == "mouseEntered")
+      d_.warning(md->pos, f->name + "() is not called by this runtime: the sketch runs without it");
   }
   for (ClassInfo& ci : m_.classes) declareClassMembers(&ci);
 }
@@ -349,6 +353,15 @@ void Checker::resolveOverrides() {
         for (ClassInfo* i : b->interfaces) up.push_back(i);
       }
       if (f->isAbstract) f->isVirtual = true;
+      // Java: an override may not be less visible; an interface's methods (and Object's
+      // toString, equals, hashCode) are public, so their implementations must say public.
+      bool objectMethod = (f->name == "toString" && f->params.empty()) || (f->name == "hashCode" && f->params.empty()) ||
+                          (f->name == "equals" && f->params.size() == 1);
+      bool basePublic = objectMethod || (f->overrides && (f->overrides->owner->isInterface || f->overrides->decl->mods.isPublic));
+      if (basePublic && !f->decl->mods.isPublic)
+        d_.error(f->decl->pos, "write public " + f->decl->ret.name + " " + f->name + "(...): it overrides " +
+                                   (objectMethod ? std::string("Object") : f->overrides->owner->name) + "'s " + f->name +
+                                   "(), which is public (Java does not let an override be less visible)");
       if (f->decl->mods.override && !f->overrides && f->name != "toString" && f->name != "equals" && f->name != "hashCode")
         d_.error(f->decl->pos, "@Override on " + f->name + "(), which overrides nothing in " + ci.name + "'s base classes");
     }

@@ -51,7 +51,7 @@ void Checker::require(Expr& e, const Type* to, const std::string& context) {
   else if (e.t->isNumeric() && to->kind == Type::String) hint = ": write str(...) or \"\" + ...";
   else if (e.t->kind == Type::String && to->isNumeric()) hint = std::string(": write ") + (to->isIntegral() ? "int(...)" : "float(...)");
   else if (e.t->kind == Type::Long && to->kind == Type::Int) hint = ": write (int) ...";
-  d_.error(e.pos, context + " is a " + e.t->java() + ", and a " + to->java() + " is needed" + hint);
+  d_.error(e.pos, context + " is " + e.t->a() + ", and " + to->a() + " is needed" + hint);
 }
 
 const Type* Checker::promote(const Type* a, const Type* b) const {
@@ -296,8 +296,8 @@ const Type* Checker::name(Expr& e, Ctx& c) {
     e.cls = it->second;
     return T.cls(it->second);
   }
-  if (const LibClass* l = libClass(n == "String" ? "String.static" : n); l && l->isStatic) {
-    e.staticRef = true;
+  if (const LibClass* l = libClass(n == "String" ? "String.static" : n); l && (l->isStatic || l->typeParams.empty())) {
+    e.staticRef = true;  // Math.PI, Integer.parseInt(s), PVector.sub(a, b)
     return T.lib(l);
   }
   if (m_.sketchFuncs.count(n) || m_.apiFuncs.count(n)) return fail(e.pos, n + " is a function: call it as " + n + "(...)");
@@ -361,8 +361,26 @@ const Type* Checker::field(Expr& e, Ctx& c) {
     }
     return fail(e.pos, rt->cls->name + " has no field " + n);
   }
+  if (rt->kind == Type::Lib) {
+    for (const LibEntry& m : rt->lib->members)
+      if (m.kind == LibEntry::Field && m.name == n) {
+        auto key = std::make_pair(&m, rt);
+        auto it = libVars_.find(key);
+        if (it == libVars_.end()) {
+          m_.vars.emplace_back();
+          Var* v = &m_.vars.back();
+          v->kind = Var::Field;
+          v->name = n;
+          v->cpp = m.cpp.empty() ? n : m.cpp;
+          v->type = specType(m.ret, substOf(rt));
+          it = libVars_.emplace(key, v).first;
+        }
+        e.var = it->second;
+        return it->second->type;
+      }
+  }
   if (rt->kind == Type::String && n == "length") return fail(e.pos, "a String's length is a method: write .length()");
-  if (rt->isPrimitive()) return fail(e.pos, "a " + rt->java() + " has no fields (." + n + ")");
+  if (rt->isPrimitive()) return fail(e.pos, rt->a() + " has no fields (." + n + ")");
   return fail(e.pos, rt->java() + " has no field " + n);
 }
 
@@ -520,14 +538,14 @@ const Type* Checker::call(Expr& e, Ctx& c) {
             if (m.name == e.text) cands.push_back(libFunc(m, T.lib(obj), obj));
     } else if (rt->kind == Type::Lib || rt->kind == Type::String) {
       for (const LibEntry& m : rt->lib->members)
-        if (m.name == e.text && (m.kind == LibEntry::Method || m.kind == LibEntry::StaticMethod))
+        if (m.name == e.text && (recv->staticRef ? m.kind == LibEntry::StaticMethod : m.kind == LibEntry::Method))
           cands.push_back(libFunc(m, recv->staticRef ? nullptr : rt, rt->lib));
       if (recv->staticRef) what = (rt->lib->name == "String.static" ? "String" : rt->lib->name) + "." + e.text;
     } else if (rt->kind == Type::Array) {
       if (e.text == "clone" && e.kids.size() == 1) return rt;
       return fail(e.pos, "an array has no method " + e.text + "() (it has .length)");
     } else {
-      return fail(e.pos, "a " + rt->java() + " has no methods (." + e.text + "())");
+      return fail(e.pos, rt->a() + " has no methods (." + e.text + "())");
     }
     if (cands.empty()) return fail(e.pos, rt->java() + " has no method " + e.text + "()");
   }
@@ -740,11 +758,11 @@ const Type* Checker::unary(Expr& e, Ctx& c) {
     return e.kids[0]->t;
   }
   if (e.text == "!") {
-    if (a->kind != Type::Boolean) return fail(e.pos, "! needs a boolean, and this is a " + a->java());
+    if (a->kind != Type::Boolean) return fail(e.pos, "! needs a boolean, and this is " + a->a());
     return a;
   }
-  if (!a->isNumeric()) return fail(e.pos, e.text + " needs a number, and this is a " + a->java());
-  if (e.text == "~" && !a->isIntegral()) return fail(e.pos, "~ needs an integer, and this is a " + a->java());
+  if (!a->isNumeric()) return fail(e.pos, e.text + " needs a number, and this is " + a->a());
+  if (e.text == "~" && !a->isIntegral()) return fail(e.pos, "~ needs an integer, and this is " + a->a());
   return promote(a, T.prim(Type::Int));
 }
 
@@ -760,7 +778,7 @@ const Type* Checker::binary(Expr& e, Ctx& c) {
   const Type *ua = T.unboxed(a), *ub = T.unboxed(b);
   if (op == "&&" || op == "||") {
     if (ua->kind != Type::Boolean || ub->kind != Type::Boolean)
-      return fail(e.pos, op + " joins two booleans, and here is a " + (ua->kind != Type::Boolean ? ua : ub)->java());
+      return fail(e.pos, op + " joins two booleans, and here is " + (ua->kind != Type::Boolean ? ua : ub)->a());
     return T.prim(Type::Boolean);
   }
   if (op == "==" || op == "!=") {
@@ -776,7 +794,7 @@ const Type* Checker::binary(Expr& e, Ctx& c) {
                                "unique): compare their values, as in a.intValue() == b, or store them as " + ua->java());
       if (!isSubtype(a, b) && !isSubtype(b, a) && !(a->kind == Type::Class && b->kind == Type::Class &&
                                                     (a->cls->isInterface || b->cls->isInterface)))
-        return fail(e.pos, "a " + a->java() + " and a " + b->java() + " can never be the same object");
+        return fail(e.pos, a->a() + " and a " + b->java() + " can never be the same object");
       return T.prim(Type::Boolean);
     }
     return fail(e.pos, "cannot compare a " + a->java() + " with a " + b->java() + " using " + op);
@@ -789,7 +807,7 @@ const Type* Checker::binary(Expr& e, Ctx& c) {
   if (!ua->isNumeric() || !ub->isNumeric()) {
     const Type* bad = !ua->isNumeric() ? a : b;
     std::string hint = bad->kind == Type::String ? " (only + joins text)" : "";
-    return fail(e.pos, op + " needs numbers, and here is a " + bad->java() + hint);
+    return fail(e.pos, op + " needs numbers, and here is " + bad->a() + hint);
   }
   if (op == "<<" || op == ">>" || op == ">>>") {
     if (!ua->isIntegral() || !ub->isIntegral()) return fail(e.pos, op + " shifts an integer by an integer");
@@ -854,7 +872,7 @@ const Type* Checker::cast(Expr& e, Ctx& c) {
   }
   if (isSubtype(from, to) || isSubtype(to, from)) return to;
   if (to->kind == Type::Class && from->kind == Type::Class && (to->cls->isInterface || from->cls->isInterface)) return to;
-  return fail(e.pos, "a " + from->java() + " can never be a " + to->java());
+  return fail(e.pos, from->a() + " can never be a " + to->java());
 }
 
 const Type* Checker::literal(Expr& e) {
@@ -921,7 +939,7 @@ const Type* Checker::expr(Expr& e, Ctx& c, const Type* expected) {
     case EK::Assign: t = assign(e, c); break;
     case EK::Cond: {
       const Type* k = T.unboxed(expr(*e.kids[0], c));
-      if (!k->isError() && k->kind != Type::Boolean) d_.error(e.kids[0]->pos, "the condition before ? is a " + k->java() + ", not a boolean");
+      if (!k->isError() && k->kind != Type::Boolean) d_.error(e.kids[0]->pos, "the condition before ? is " + k->a() + ", not a boolean");
       const Type* a = expr(*e.kids[1], c, expected);
       const Type* b = expr(*e.kids[2], c, expected);
       if (a->isError() || b->isError()) break;

@@ -85,6 +85,7 @@ class Checker {
   Diagnostics& d_;
   Types& T;
   std::map<const Type*, const Type*> iterCache_;
+  std::map<std::pair<const LibEntry*, const Type*>, Var*> libVars_;  // PVector's x, y, z
 };
 
 // The element a for-each over `t` gives, or null if `t` is not iterable.

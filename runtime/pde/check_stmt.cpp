@@ -29,7 +29,7 @@ void Checker::fieldInit(Declarator& v, Var* var, Ctx& c) {
   if (!var) return;
   if (v.init->kind == EK::ArrayLit) {
     if (var->type->kind != Type::Array) {
-      d_.error(v.init->pos, "{ ... } gives an array, but " + v.name + " is a " + var->type->java());
+      d_.error(v.init->pos, "{ ... } gives an array, but " + v.name + " is " + var->type->a());
       return;
     }
     arrayLit(*v.init, var->type, c);
@@ -67,7 +67,7 @@ void Checker::body(Func* f, Method& md) {
   for (Param& p : md.params)
     if (calls.count(p.name)) p.var->cpp = p.name + "_";
   if (completes && f->ret && f->ret->kind != Type::Void && !f->ret->isError())
-    d_.error(md.body->end, md.name + "() must return a " + f->ret->java() + " on every path: add a return at the end");
+    d_.error(md.body->end, md.name + "() must return " + f->ret->a() + " on every path: add a return at the end");
 }
 
 bool Checker::block(std::vector<StmtP>& body, Ctx& c, bool newScope) {
@@ -92,7 +92,7 @@ void Checker::localDecl(VarDecl& d, Ctx& c) {
     // the initialiser is checked before the name exists (int x = x; is an error in Java)
     if (v.init) {
       if (v.init->kind == EK::ArrayLit) {
-        if (vt->kind != Type::Array) d_.error(v.init->pos, "{ ... } gives an array, but " + v.name + " is a " + vt->java());
+        if (vt->kind != Type::Array) d_.error(v.init->pos, "{ ... } gives an array, but " + v.name + " is " + vt->a());
         else arrayLit(*v.init, vt, c);
       } else {
         expr(*v.init, c, vt);
@@ -135,7 +135,7 @@ bool Checker::stmt(Stmt& s, Ctx& c) {
     const Type* t = expr(e, c);
     if (!t->isError() && T.unboxed(t)->kind != Type::Boolean) {
       std::string hint = t->isNumeric() ? " (Java has no true numbers: compare, as in x != 0)" : "";
-      d_.error(e.pos, std::string("the condition of ") + what + " is a " + t->java() + ", not a boolean" + hint);
+      d_.error(e.pos, std::string("the condition of ") + what + " is " + t->a() + ", not a boolean" + hint);
     }
   };
   switch (s.kind) {
@@ -178,7 +178,7 @@ bool Checker::stmt(Stmt& s, Ctx& c) {
       const Type* list = expr(*s.expr, c);
       const Type* elem = list->isError() ? list : iterElement(list, *this);
       if (!elem) {
-        d_.error(s.expr->pos, "for (x : ...) walks an array or a list, and this is a " + list->java());
+        d_.error(s.expr->pos, "for (x : ...) walks an array or a list, and this is " + list->a());
         elem = T.error();
       }
       c.scopes.emplace_back();
@@ -203,7 +203,7 @@ bool Checker::stmt(Stmt& s, Ctx& c) {
           d_.error(s.expr->pos, "a void function returns no value: write return; (or give the function a return type)");
         }
       } else if (!s.expr) {
-        d_.error(s.pos, "this function returns a " + c.ret->java() + ": write return and a value");
+        d_.error(s.pos, "this function returns " + c.ret->a() + ": write return and a value");
       } else {
         expr(*s.expr, c, c.ret);
         require(*s.expr, c.ret, "the returned value");
@@ -230,9 +230,7 @@ bool Checker::stmt(Stmt& s, Ctx& c) {
       return r || breaksOut(inner, s.label, 0);
     }
     case SK::Switch: return switchStmt(s, c);
-    case SK::Throw: {
-      const Type* t = expr(*s.expr, c);
-      (void)t;
+    case SK::Throw: {  // (its value is not checked: the statement itself is what the port lacks)
       d_.error(s.pos, "throw: not supported; print a message and call exit() instead (or let Java's own exception stop the sketch)");
       return false;
     }

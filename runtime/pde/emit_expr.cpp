@@ -222,6 +222,7 @@ std::string Emitter::name(const Expr& e, bool exact) {
 }
 
 std::string Emitter::receiver(const Expr& r) {
+  receiverUse_.insert(&r);
   if (r.kind == EK::This) return "this->";
   if (r.kind == EK::Super) return r.t && r.t->kind == Type::Class ? r.t->cls->cpp + "::" : "";
   if (r.staticRef) return r.cls ? r.cls->cpp + "::" : "";
@@ -235,6 +236,7 @@ std::string Emitter::receiver(const Expr& r) {
 
 std::string Emitter::field(const Expr& e) {
   const Expr& r = *e.kids[0];
+  if (!e.var && r.var && r.var->kind == Var::Api) return expr(r) + ".length";  // pixels.length
   if (!e.var) return expr(r) + ".length()";  // an array's length
   if (r.staticRef) {
     if (e.var->kind == Var::Api) return e.var->cpp;
@@ -245,8 +247,11 @@ std::string Emitter::field(const Expr& e) {
 
 std::string Emitter::arg(const Expr& a, const Type* param, bool castIt) {
   std::string s = expr(a, true);
-  if (castIt && param && a.t && a.t != param && a.t->isPrimitive() && param->isPrimitive() && a.t->kind != param->kind)
+  if (castIt && param && a.t && a.t != param && a.t->isPrimitive() && param->isPrimitive() && a.t->kind != param->kind) {
+    if (a.kind == EK::Literal && a.lit == Lit::Int && param->kind == Type::Float && a.text.find_first_not_of("0123456789") == std::string::npos)
+      return a.text + ".0f";  // sqrt(2): Java's sqrt(2.0f)
     s = typeFor(param) + "(" + s + ")";
+  }
   return s;
 }
 
@@ -265,32 +270,30 @@ std::string Emitter::callArgs(const Expr& e, std::size_t first, const Func* f, b
   return s;
 }
 
+// println(x) / print(x): processing.h's prints a String, an int, a long or a boolean as Java
+// does; any other value goes through pde::str() (Java 17's text of floats, chars as characters).
 std::string Emitter::printCall(const Expr& e) {
   bool line = e.text == "println";
   std::string fn = line ? "println" : "print";
   std::vector<const Expr*> as;
   for (std::size_t i = 1; i < e.kids.size(); i++) as.push_back(e.kids[i].get());
   if (as.empty()) return fn + "(\"\")";
-  auto text = [&](const Expr& a, bool first) {
-    const Type* t = a.t;
-    if (t->kind == Type::String) return expr(a, true);
-    if (!first) return expr(a, true);
-    return "str(" + expr(a, true) + ")";
+  auto direct = [](const Type* t) {
+    const Type* u = t->kind == Type::Boxed ? t->elem : t;
+    return u->kind == Type::String || u->kind == Type::Int || u->kind == Type::Long || u->kind == Type::Boolean;
   };
   if (as.size() == 1) {
     const Expr& a = *as[0];
     const Type* t = a.t;
-    if (t->kind == Type::String || (t->kind == Type::Int && !t->color) || (t->kind == Type::Boxed && t->elem->kind == Type::Int))
-      return fn + "(" + expr(a, true) + ")";
+    if (direct(t)) return fn + "(" + expr(a, true) + ")";
     if (t->kind == Type::Array && e.kids[0] == nullptr && line) {
       if (t->elem->isPrimitive()) return "printArray(" + expr(a) + ")";  // println(int[]): Processing prints each element
       return fn + "(pde::spaced(" + expr(a) + "))";                       // println(Object...): joined by spaces
     }
-    return fn + "(" + text(a, true) + ")";
+    return fn + "(pde::str(" + expr(a, true) + "))";
   }
-  std::string s = text(*as[0], true);
-  if (as[0]->t->kind == Type::String && isStringLiteral(*as[0])) s = "String(" + s + ")";
-  for (std::size_t i = 1; i < as.size(); i++) s += " + \" \" + " + text(*as[i], false);
+  std::string s = "pde::str(" + expr(*as[0], true) + ")";
+  for (std::size_t i = 1; i < as.size(); i++) s += " + \" \" + " + expr(*as[i], true);
   return fn + "(" + s + ")";
 }
 
@@ -362,7 +365,11 @@ std::string Emitter::call(const Expr& e) {
       return s;
     }
     std::string head = recv && !recv->staticRef ? receiver(*recv) + cpp : cpp;
-    return head + "(" + callArgs(e, 1, f, over) + ")";
+    if (f->isStatic && f->libOwner && !f->libOwner->cpp.empty()) head = f->libOwner->cpp + "::" + cpp;  // PVector::sub
+    std::string s = head + "(" + callArgs(e, 1, f, over || f->api->floatArgs) + ")";
+    // Java's v.add(w) is v itself: used as a value, the port names v again (C++ returns PVector&)
+    if (f->api->returnsThis && !statementTop_.count(&e) && !receiverUse_.count(&e) && recv) s = "(" + s + ", " + expr(*recv) + ")";
+    return s;
   }
   std::string head;
   if (!recv) {
@@ -434,11 +441,10 @@ std::string Emitter::binary(const Expr& e) {
     auto isCppString = [&](const Expr& x) {
       if (tempOf_.count(&x)) return x.t->kind == Type::String;
       return x.t->kind == Type::String && !isStringLiteral(x) && !(x.kind == EK::Cond) &&
-             !(x.kind == EK::Call && x.func && x.func->kind == Func::Api && !x.func->libOwner && x.func->cpp.rfind("pde::", 0) != 0 &&
-               x.func->cpp.rfind("str", 0) != 0);
+             !(x.kind == EK::Call && x.func && x.func->kind == Func::Api && !x.func->libOwner && x.func->cpp.rfind("pde::", 0) != 0);
     };
     std::string l = refOperand(a), r = refOperand(b);
-    if (!isCppString(a) && !isCppString(b)) l = isStringLiteral(a) && !a.parens ? "String(" + l + ")" : "str(" + l + ")";
+    if (!isCppString(a) && !isCppString(b)) l = isStringLiteral(a) && !a.parens ? "String(" + l + ")" : "pde::str(" + l + ")";
     return joined(l, "+", r);
   }
   if (op == "==" || op == "!=") return joined(refOperand(a), op, refOperand(b));

@@ -42,6 +42,7 @@ class Emitter {
   // --- statements (emit_stmt.cpp) ---
   void body(Stmt& block, Func* f, Method* md);
   void stmt(Stmt& s);
+  void stmtBody(Stmt& s);
   bool opened(Stmt& b, const std::string& header, Pos headerPos, bool forceBraces = false);
   std::string takeLabel();
   void closeLoop(bool open, const std::string& label, const Stmt& body);
@@ -100,6 +101,10 @@ class Emitter {
   std::vector<std::string> tempLines_;    // temporaries for the next statement (an if's body)
   std::vector<Expr*> prologue_;           // field initialisers run at the start of setup()
   std::vector<std::pair<Func*, Method*>> later_;  // methods written after every class
+  std::set<const Expr*> statementTop_;    // calls that are a whole statement (their value unused)
+  std::set<const Expr*> receiverUse_;     // expressions written as a receiver (a.b, a->b)
+  Pos prevStmtEnd_;                       // the end of the statement written last (blank lines)
+  bool lastLineBlank() const { return out_.size() >= 2 && out_[out_.size() - 1] == '\n' && out_[out_.size() - 2] == '\n'; }
 };
 
 }  // namespace pde2cpp

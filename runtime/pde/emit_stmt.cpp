@@ -33,9 +33,10 @@ std::string Emitter::tempName(const std::string& base) {
 }
 
 namespace {
+// An operand that no later operand can change: it needs no temporary. (A local can be changed,
+// as in slots[k] = k++ + k: effects.cpp marks it then.)
 bool simpleOperand(const Expr& e) {
-  return e.kind == EK::Literal || e.kind == EK::This ||
-         (e.kind == EK::Name && e.var && (e.var->kind == Var::Local || e.var->kind == Var::Param || e.var->isFinal));
+  return e.kind == EK::Literal || e.kind == EK::This || (e.kind == EK::Name && e.var && e.var->constant);
 }
 }  // namespace
 
@@ -57,14 +58,16 @@ void planOrder(Emitter& em, Expr& e, bool conditional, std::vector<std::string>&
   };
   if (e.kind == EK::Assign && !e.hoist.empty()) {
     Expr& target = *e.kids[0];
+    // what the right side cannot change stays in place
+    auto changedLater = [&](const Expr& k) { return !simpleOperand(k) && conflict(k.eff, e.kids[1]->eff); };
     if (target.kind == EK::Index) {
       planOrder(em, *target.kids[0], conditional, out);
       planOrder(em, *target.kids[1], conditional, out);
-      if (!simpleOperand(*target.kids[0])) declare(*target.kids[0], "array", nullptr);
-      if (!simpleOperand(*target.kids[1])) declare(*target.kids[1], "index", nullptr);
+      if (changedLater(*target.kids[0])) declare(*target.kids[0], "array", nullptr);
+      if (changedLater(*target.kids[1])) declare(*target.kids[1], "index", nullptr);
     } else if (target.kind == EK::Field) {
       planOrder(em, *target.kids[0], conditional, out);
-      if (!simpleOperand(*target.kids[0])) declare(*target.kids[0], "object", nullptr);
+      if (changedLater(*target.kids[0])) declare(*target.kids[0], "object", nullptr);
     }
     if (e.text != "=") declare(target, "old", nullptr);  // Java reads it before the right side
     planOrder(em, *e.kids[1], conditional, out);
@@ -119,6 +122,7 @@ void Emitter::marker(Pos at) {
 
 void Emitter::body(Stmt& block, Func* f, Method* md) {
   depth_++;
+  prevStmtEnd_ = block.pos;
   if (!opt_.print) {
     std::string name = f->kind == Func::Ctor ? "new " + f->owner->name : f->owner ? f->owner->name + "." + f->name : f->name;
     line("pde::Frame frame_(\"" + name + "\", \"" + m_.sketch.tabs[std::size_t(block.pos.tab)].name + "\");");
@@ -220,7 +224,7 @@ bool Emitter::stmtNeedsMarker(const Stmt& s) const {
 // An expression statement, return, break or continue, as one line of text (no temporaries).
 std::string Emitter::simpleText(Stmt& s) {
   switch (s.kind) {
-    case SK::Expr: return expr(*s.expr) + ";";
+    case SK::Expr: statementTop_.insert(s.expr.get()); return expr(*s.expr) + ";";
     case SK::Return: return s.expr ? "return " + expr(*s.expr, true) + ";" : "return;";
     case SK::Break: return s.label.empty() ? "break;" : "goto " + s.label + "_break;";
     case SK::Continue: return s.label.empty() ? "continue;" : "goto " + s.label + "_continue;";
@@ -266,6 +270,15 @@ void Emitter::localDecl(Stmt& s) {
 }
 
 void Emitter::stmt(Stmt& s) {
+  // the student's blank lines between statements stay
+  if (prevStmtEnd_.tab == s.pos.tab && prevStmtEnd_.line > 0 && s.pos.line > prevStmtEnd_.line + 1 && !lastLineBlank())
+    raw("\n");
+  prevStmtEnd_ = s.pos;
+  stmtBody(s);
+  prevStmtEnd_ = s.end;
+}
+
+void Emitter::stmtBody(Stmt& s) {
   commentsBefore(s.pos);
   std::string mark = !opt_.print && stmtNeedsMarker(s) ? "pde::line = " + std::to_string(s.pos.line) + "; " : "";
   for (const std::string& t : tempLines_) line(t, s.pos);
@@ -371,6 +384,9 @@ void Emitter::stmt(Stmt& s) {
     case SK::ForEach: {
       std::string label = takeLabel();
       for (const std::string& t : hoistFor(s.expr.get(), nullptr)) line(t, s.pos);
+      // a list's iterator throws ConcurrentModificationException at the for's line (it keeps it)
+      if (!opt_.print && mark.empty() && s.expr->t && s.expr->t->kind == Type::Lib)
+        mark = "pde::line = " + std::to_string(s.pos.line) + "; ";
       Declarator& v = s.decl.vars[0];
       std::string header = mark + "for (" + std::string(s.decl.isFinal ? "const " : "") + typeFor(v.var->type) + " " +
                            v.var->cpp + " : " + expr(*s.expr) + ")";

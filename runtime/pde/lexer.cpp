@@ -224,8 +224,12 @@ class Lexer {
 
   void string(Token& t) {
     t.kind = Tok::String;
-    if (s_.compare(i_, 3, "\"\"\"") == 0) {
+    if (s_.compare(i_, 3, "\"\"\"") == 0) {  // a text block: one message, then skipped whole
       diag_.error(t.pos, "a text block (\"\"\"): write one string per line and join them with + \"\\n\" +");
+      for (int k = 0; k < 3; k++) advance();
+      while (i_ < s_.size() && s_.compare(i_, 3, "\"\"\"") != 0) advance();
+      for (int k = 0; k < 3 && i_ < s_.size(); k++) advance();
+      return;
     }
     advance();
     std::string value;

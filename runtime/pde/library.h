@@ -13,7 +13,7 @@
 namespace pde2cpp {
 
 struct LibEntry {
-  enum Kind { Function, Variable, Constant, Method, StaticMethod, StaticField, Ctor } kind = Function;
+  enum Kind { Function, Variable, Constant, Method, StaticMethod, StaticField, Field, Ctor } kind = Function;
   std::string name;                     // the Java name
   std::string ret;                      // Java type, may name the class's type parameters (E, K, V)
   std::vector<std::string> params;      // Java parameter types
@@ -25,6 +25,8 @@ struct LibEntry {
   unsigned reads = 0, writes = 0;
   bool throws = false;
   bool missing = false;  // in Processing, not (yet) in processing.h: a clear message instead
+  bool returnsThis = false;  // Java returns the object itself (PVector's add, mult, ...)
+  bool floatArgs = false;    // C++ overloads it for int too (std::sqrt): int arguments are made float
 };
 
 struct LibClass {

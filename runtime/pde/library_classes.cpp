@@ -87,6 +87,36 @@ std::map<std::string, LibClass> build() {
             "V int index(String what)", "V boolean hasValue(String value)", "W void sort()", "W void reverse()",
             "V String[] array()", "V String[] toArray()", "V String join(String separator)", "V String toString()"}));
 
+  // PVector (processing.h's is a value; the port holds it in a Ref, as Java's variables are
+  // references). S: Java returns the vector itself.
+  add(make("PVector", {}, true, "PVector", "",
+           {"new ()", "new (float x, float y)", "new (float x, float y, float z)",
+            "var float x", "var float y", "var float z",
+            "WS PVector set(float x, float y)", "WS PVector set(float x, float y, float z)", "WS PVector set(PVector v)",
+            "V PVector copy()", "V PVector get()", "V float mag()", "V float magSq()",
+            "WS PVector add(PVector v)", "WS PVector add(float x, float y)", "WS PVector add(float x, float y, float z)",
+            "WS PVector sub(PVector v)", "WS PVector sub(float x, float y)", "WS PVector sub(float x, float y, float z)",
+            "WS PVector mult(float n)", "WS PVector div(float n)", "V float dist(PVector v)", "V float dot(PVector v)",
+            "V float dot(float x, float y, float z)", "V PVector cross(PVector v)", "WS PVector normalize()",
+            "WS PVector limit(float max)", "WS PVector setMag(float len)", "V float heading()", "V float heading2D()",
+            "WS PVector setHeading(float angle)", "WS PVector rotate(float theta)", "WS PVector lerp(PVector v, float amt)",
+            "WS PVector lerp(float x, float y, float z, float amt)", "V String toString() = pde::str($r)",
+            "V boolean equals(Object o)"}));
+  {
+    LibClass& pv = m["PVector"];
+    std::vector<LibEntry> statics = parseEntries(
+        {"p PVector add(PVector v1, PVector v2)", "p PVector sub(PVector v1, PVector v2)", "p PVector mult(PVector v, float n)",
+         "p PVector div(PVector v, float n)", "p float dist(PVector v1, PVector v2)", "p float dot(PVector v1, PVector v2)",
+         "p PVector cross(PVector v1, PVector v2)", "p PVector lerp(PVector v1, PVector v2, float amt)",
+         "p float angleBetween(PVector v1, PVector v2)", "p PVector fromAngle(float angle)", "R PVector random2D()",
+         "R PVector random3D()"},
+        LibEntry::StaticMethod);
+    pv.members.insert(pv.members.end(), statics.begin(), statics.end());
+  }
+  // The argument of mouseWheel(MouseEvent event).
+  add(make("MouseEvent", {}, false, "MouseEvent", "",
+           {"V int getCount()", "V int getX()", "V int getY()", "V int getButton()"}));
+
   // Static classes. Java's Math computes in double: float arguments widen first.
   add(make("Math", {}, false, "", "",
            {"const double PI = M_PI", "const double E = M_E",
@@ -112,7 +142,7 @@ std::map<std::string, LibClass> build() {
            true));
   add(make("Integer", {}, false, "", "",
            {"const int MAX_VALUE = 2147483647", "const int MIN_VALUE = (-2147483647 - 1)",
-            "T int parseInt(String s) = pde::integerParseInt($0)", "p String toString(int i) = str($0)",
+            "T int parseInt(String s) = pde::integerParseInt($0)", "p String toString(int i) = pde::str($0)",
             "p Integer valueOf(int i) = $0", "p String toBinaryString(int i) = pde::binary($0)",
             "p String toHexString(int i) = pde::hex($0).toLowerCase()"},
            true));
@@ -122,7 +152,7 @@ std::map<std::string, LibClass> build() {
             "const float POSITIVE_INFINITY = std::numeric_limits<float>::infinity()",
             "const float NEGATIVE_INFINITY = (-std::numeric_limits<float>::infinity())",
             "const float NaN = std::numeric_limits<float>::quiet_NaN()",
-            "T float parseFloat(String s) = pde::floatParseFloat($0)", "p String toString(float f) = str($0)",
+            "T float parseFloat(String s) = pde::floatParseFloat($0)", "p String toString(float f) = pde::str($0)",
             "p boolean isNaN(float v) = std::isnan($0)", "p boolean isInfinite(float v) = std::isinf($0)",
             "p Float valueOf(float f) = $0"},
            true));
@@ -132,7 +162,7 @@ std::map<std::string, LibClass> build() {
             "const double POSITIVE_INFINITY = std::numeric_limits<double>::infinity()",
             "const double NEGATIVE_INFINITY = (-std::numeric_limits<double>::infinity())",
             "const double NaN = std::numeric_limits<double>::quiet_NaN()",
-            "T double parseDouble(String s) = pde::doubleParseDouble($0)", "p String toString(double d) = str($0)",
+            "T double parseDouble(String s) = pde::doubleParseDouble($0)", "p String toString(double d) = pde::str($0)",
             "p boolean isNaN(double v) = std::isnan($0)"},
            true));
   add(make("Long", {}, false, "", "",
@@ -143,13 +173,13 @@ std::map<std::string, LibClass> build() {
             "p boolean isLetterOrDigit(char c) = pde::isLetterOrDigit($0)",
             "p boolean isWhitespace(char c) = pde::isWhitespace($0)", "p boolean isUpperCase(char c) = pde::isUpperCase($0)",
             "p boolean isLowerCase(char c) = pde::isLowerCase($0)", "p char toUpperCase(char c) = pde::toUpperCase($0)",
-            "p char toLowerCase(char c) = pde::toLowerCase($0)", "p String toString(char c) = str($0)"},
+            "p char toLowerCase(char c) = pde::toLowerCase($0)", "p String toString(char c) = pde::str($0)"},
            true));
   add(make("Boolean", {}, false, "", "", {"p boolean parseBoolean(String s) = pde::parseBoolean($0)"}, true));
   add(make("String.static", {}, false, "", "",
-           {"p String valueOf(int i) = str($0)", "p String valueOf(float f) = str($0)", "p String valueOf(double d) = str($0)",
-            "p String valueOf(char c) = str($0)", "p String valueOf(boolean b) = str($0)", "p String valueOf(long l) = str($0)",
-            "p String valueOf(Object o) = str($0)"},
+           {"p String valueOf(int i) = pde::str($0)", "p String valueOf(float f) = pde::str($0)", "p String valueOf(double d) = pde::str($0)",
+            "p String valueOf(char c) = pde::str($0)", "p String valueOf(boolean b) = pde::str($0)", "p String valueOf(long l) = pde::str($0)",
+            "p String valueOf(Object o) = pde::str($0)"},
            true));
   add(make("System", {}, false, "", "",
            {"const PrintStream out", "r long currentTimeMillis() = long(millis())", "r long nanoTime() = (long(millis()) * 1000000L)"},

@@ -27,8 +27,9 @@ using namespace pde2cpp;
 namespace {
 
 const char* kUsage =
-    "usage: pde2cpp [--print] [-o FILE] [--name NAME] SKETCH\n"
-    "  SKETCH     a sketch folder (Name/Name.pde and its other .pde tabs) or a .pde file\n"
+    "usage: pde2cpp [--print] [-o FILE] [--name NAME] SKETCH | TAB.pde...\n"
+    "  SKETCH     a sketch folder (Name/Name.pde and its other .pde tabs) or its main .pde file\n"
+    "  TAB.pde... the tabs themselves, the main tab first (p3d_add_sketch() passes them so)\n"
     "  --print    write the readable C++ port to stdout (no #line directives, no line markers)\n"
     "  -o FILE    write the port the build compiles to FILE (rewritten only when it changes)\n"
     "  --name N   the sketch's name (default: the folder's, or the file's)\n"
@@ -50,6 +51,7 @@ bool readFile(const fs::path& p, std::string& out) {
 int main(int argc, char** argv) {
   bool print = false;
   std::string outPath, name, input;
+  std::vector<std::string> extraTabs;
   for (int i = 1; i < argc; i++) {
     std::string a = argv[i];
     if (a == "--print") print = true;
@@ -63,6 +65,8 @@ int main(int argc, char** argv) {
       return 2;
     } else if (input.empty()) {
       input = a;
+    } else if (a.size() > 4 && a.compare(a.size() - 4, 4, ".pde") == 0) {
+      extraTabs.push_back(a);
     } else {
       std::fprintf(stderr, "pde2cpp: one sketch at a time (%s and %s)\n", input.c_str(), a.c_str());
       return 2;
@@ -92,7 +96,7 @@ int main(int argc, char** argv) {
                  folder.string().c_str(), folderName.c_str());
     return 2;
   }
-  bool wholeFolder = mainTab.stem().string() == folderName;
+  bool wholeFolder = mainTab.stem().string() == folderName && extraTabs.empty();
   if (name.empty()) name = wholeFolder ? folderName : mainTab.stem().string();
   std::vector<std::string> javaTabs;
   if (wholeFolder) {
@@ -102,8 +106,9 @@ int main(int argc, char** argv) {
       if (p.extension() == ".pde" && p.filename() != mainTab.filename()) others.push_back(p);
       if (p.extension() == ".java") javaTabs.push_back(p.string());
     }
-    std::sort(others.begin(), others.end(), [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
   }
+  for (const std::string& t : extraTabs) others.push_back(t);
+  std::sort(others.begin(), others.end(), [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
   Sketch sketch;
   std::vector<fs::path> files = {mainTab};
   files.insert(files.end(), others.begin(), others.end());

@@ -5,9 +5,12 @@
 
 namespace pde2cpp {
 
+// One message per construct: after an error the parser is unsure where it is, so what it
+// finds wrong before the next member of the sketch starts cleanly is not reported.
 void Parser::error(Pos at, const std::string& message) {
-  if (at.line == lastErrorLine_) return;  // one message per construct, not a cascade
+  if (recovering_ || at.line == lastErrorLine_) return;
   lastErrorLine_ = at.line;
+  recovering_ = true;
   diag_.error(at, message);
 }
 
@@ -27,6 +30,22 @@ std::string Parser::ident(const char* what) {
     throw Abort();
   }
   return toks_[i_++].text;
+}
+
+// After an error in the construct that began at token `start`: skip to where the braces it
+// opened close again (then to the end of its statement).
+void Parser::skipConstruct(std::size_t start) {
+  int depth = 0;
+  for (std::size_t k = start; k < i_ && k < toks_.size(); k++) {
+    if (toks_[k].kind == Tok::Op && toks_[k].text == "{") depth++;
+    if (toks_[k].kind == Tok::Op && toks_[k].text == "}") depth--;
+  }
+  if (depth <= 0) return recover();
+  while (depth > 0 && !atEnd()) {
+    if (isOp("{")) depth++;
+    if (isOp("}")) depth--;
+    i_++;
+  }
 }
 
 void Parser::recover() {
@@ -87,11 +106,12 @@ Modifiers Parser::modifiers() {
 void Parser::tab() {
   while (!atEnd()) {
     std::size_t before = i_;
+    recovering_ = false;
     try {
       member(nullptr);
     } catch (const Abort&) {
       if (diag_.errors() > 50) return;
-      recover();
+      skipConstruct(before);
     }
     if (i_ == before) i_++;  // never loop in place
   }
@@ -246,7 +266,7 @@ std::unique_ptr<ClassDecl> Parser::classDecl(Modifiers mods, Pos p, ClassDecl* o
       member(c.get());
     } catch (const Abort&) {
       if (diag_.errors() > 50) throw;
-      recover();
+      skipConstruct(before);
     }
     if (i_ == before) i_++;
   }
@@ -308,7 +328,7 @@ StmtP Parser::block() {
       b->body.push_back(statement());
     } catch (const Abort&) {
       if (diag_.errors() > 50) throw;
-      recover();
+      skipConstruct(before);
     }
     if (i_ == before) i_++;
   }
@@ -569,7 +589,7 @@ StmtP Parser::switchStatement(Pos p) {
         c.body.push_back(statement());
       } catch (const Abort&) {
         if (diag_.errors() > 50) throw;
-        recover();
+        skipConstruct(before);
       }
       if (i_ == before) i_++;
     }

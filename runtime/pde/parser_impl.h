@@ -32,6 +32,7 @@ class Parser {
   void error(Pos at, const std::string& message);
   // Skips to the end of the statement or member the error was in.
   void recover();
+  void skipConstruct(std::size_t start);
 
   // --- types (parser_expr.cpp) ---
   bool isPrimitive(const std::string& s) const;
@@ -74,6 +75,7 @@ class Parser {
   Sketch& sketch_;
   Diagnostics& diag_;
   int lastErrorLine_ = -1;
+  bool recovering_ = false;
   int depth_ = 0;  // nesting of expressions and statements (a guard against runaway input)
 };
 

@@ -40,6 +40,9 @@ std::string format(const std::vector<Tab>& tabs, Pos at, const char* kind, const
 }  // namespace
 
 void Diagnostics::error(Pos at, const std::string& message) {
+  // the same message twice on one line is one construct seen twice (its type, then its value)
+  std::string key = std::to_string(at.tab) + ":" + std::to_string(at.line) + ":" + message;
+  if (!seen_.insert(key).second) return;
   errors_++;
   messages_.push_back(format(tabs_, at, "error", message));
 }

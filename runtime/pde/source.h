@@ -4,6 +4,7 @@
 // form editors understand: "Ball.pde:12:5: error: ...".
 #pragma once
 
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ class Diagnostics {
  private:
   const std::vector<Tab>& tabs_;
   std::vector<std::string> messages_;
+  std::set<std::string> seen_;
   int errors_ = 0;
 };
 

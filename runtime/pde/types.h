@@ -32,6 +32,12 @@ struct Type {
   bool isReference() const { return kind == Null || kind == String || kind == Array || kind == Class || kind == Lib || kind == Boxed; }
   // Java's name, for messages: int, float[], ArrayList<Ball>, Integer
   std::string java() const;
+  // ... with "a" or "an": "an int", "a float[]"
+  std::string a() const {
+    std::string n = java();
+    bool vowel = !n.empty() && std::string("aeiouAEIOU").find(n[0]) != std::string::npos;
+    return (vowel ? "an " : "a ") + n;
+  }
 };
 
 // Interned types: one object per type, so pointers compare.

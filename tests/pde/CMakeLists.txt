@@ -19,3 +19,42 @@ add_test(NAME pde_text
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_text.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/pdetext
                  ${CMAKE_CURRENT_SOURCE_DIR}/text ${CMAKE_CURRENT_SOURCE_DIR}/java ${CMAKE_CURRENT_BINARY_DIR}/text)
 set_tests_properties(pde_text PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+
+# Unsupported or wrong Java: one message, at the marked line.
+add_test(NAME pde_errors
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_errors.sh $<TARGET_FILE:pde2cpp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/errors ${CMAKE_CURRENT_BINARY_DIR}/errors)
+
+# Pixels against hand-written C++ ports (tests/pde/ports/<Name>_port.cpp), same input events;
+# and the chapter's four sketches (sketches/pde) against their C++ ports (sketches/*.cpp).
+p3d_pde_corpus(pixels)
+file(GLOB P3D_PDE_PORTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ports/*.cpp)
+foreach(src ${P3D_PDE_PORTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(pdeport_${name} ${src})
+  target_link_libraries(pdeport_${name} PRIVATE p3d)
+  target_compile_options(pdeport_${name} PRIVATE ${P3D_WARNINGS})
+  set_target_properties(pdeport_${name} PROPERTIES OUTPUT_NAME ${name}
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/pdepixels)
+endforeach()
+add_test(NAME pde_pixels
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_pixels.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/pixels ${CMAKE_CURRENT_BINARY_DIR}/pixels)
+set_tests_properties(pde_pixels PROPERTIES TIMEOUT 300)
+
+# The installed package, used by a project outside the repository (and FetchContent).
+add_test(NAME pde_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(pde_install PROPERTIES TIMEOUT 600)
+
+# Java 17's digits of floats and doubles against a real Java run (needs the JDK: 77 skips).
+add_executable(pde_number_text number_text.cpp)
+target_include_directories(pde_number_text PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(pde_number_text PRIVATE p3d_core)
+add_test(NAME pde_number
+         COMMAND bash -c "command -v javac >/dev/null && command -v java >/dev/null || exit 77; \
+mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/number' && javac -d '${CMAKE_CURRENT_BINARY_DIR}/number' \
+'${CMAKE_CURRENT_SOURCE_DIR}/java/NumberText.java' && java -cp '${CMAKE_CURRENT_BINARY_DIR}/number' NumberText 400000 \
+| '$<TARGET_FILE:pde_number_text>'")
+set_tests_properties(pde_number PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -16,7 +16,8 @@
 // int arithmetic wraps as Java's does because sketches from .pde files are built with -fwrapv.
 // Everything is in namespace pde; the names a sketch spells as Java does (String, Array,
 // ArrayList, ...) are also brought into the global namespace here, so the port reads like the
-// sketch. This header is not included by processing.h: a .cpp sketch that does not want it
+// sketch. str() stays pde::str(): processing.h has its own str() for C++'s types (for float and
+// double the shortest digits, where Java 17 sometimes prints more; pde::str prints Java 17's). This header is not included by processing.h: a .cpp sketch that does not want it
 // never sees it.
 #pragma once
 
@@ -39,6 +40,10 @@ String arrayLine(int i, const T& v) {
   else return String("[") + i + "] " + v;
 }
 void printLine(const String& s);  // println(s) through the runtime (stdout, flushed)
+// println(s) / print(s) of a String (found by its type: processing.h's println() templates
+// would turn it into str(s) and back).
+void println(const String& s);
+void print(const String& s);
 template <class T>
 void printArray(const Array<T>& a) {
   if (a.isNull()) return printLine(String("null"));
@@ -140,6 +145,5 @@ using pde::newArray;
 using pde::Object;
 using pde::printArray;
 using pde::Ref;
-using pde::str;
 using pde::String;
 using pde::StringList;

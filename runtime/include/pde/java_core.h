@@ -156,6 +156,17 @@ struct Hold {
   ~Hold() { --object->refs_; }
 };
 
+// A class that is not a Java object of the sketch (Processing's PVector is a C++ value) is
+// held in a box, so that a Ref<PVector> names one vector as Java's PVector variables do.
+template <class T>
+struct Box : Object {
+  explicit Box(T v) : value(std::move(v)) {}
+  T value;
+};
+template <class T>
+constexpr bool boxed = std::conjunction_v<std::is_class<T>, std::negation<std::is_base_of<Object, T>>,
+                                          std::negation<std::is_polymorphic<T>>>;
+
 template <class T>
 Object* asObject(T* p) {
   if constexpr (std::is_base_of_v<Object, T>) return p;
@@ -168,14 +179,34 @@ class Ref {
   using element_type = T;
   Ref() = default;
   Ref(std::nullptr_t) {}
-  Ref(T* p) : p_(p) { retain(); }
-  Ref(const Ref& o) : p_(o.p_) { retain(); }
-  Ref(Ref&& o) noexcept : p_(o.p_) { o.p_ = nullptr; }
-  template <class U, class = std::enable_if_t<std::is_convertible_v<U*, T*>>>
-  Ref(const Ref<U>& o) : p_(o.get()) { retain(); }
+  // Ref<Ball> b = new Ball(...): the reference owns the new object from here on.
+  Ref(T* p) {
+    if constexpr (boxed<T>) {
+      if (p) {
+        auto* box = new Box<T>(std::move(*p));
+        delete p;
+        p_ = &box->value, o_ = box;
+      }
+    } else if (p) {
+      p_ = p, o_ = asObject(p);
+    }
+    retain();
+  }
+  // A value type's value (PVector.sub(a, b) returns a new vector): boxed, a new object.
+  template <class U, class = std::enable_if_t<std::is_same_v<U, T> && boxed<U>>>
+  Ref(const U& value) {
+    auto* box = new Box<T>(value);
+    p_ = &box->value, o_ = box;
+    retain();
+  }
+  Ref(const Ref& o) : p_(o.p_), o_(o.o_) { retain(); }
+  Ref(Ref&& o) noexcept : p_(o.p_), o_(o.o_) { o.p_ = nullptr, o.o_ = nullptr; }
+  template <class U, class = std::enable_if_t<!std::is_same_v<U, T> && std::is_convertible_v<U*, T*>>>
+  Ref(const Ref<U>& o) : p_(o.get()), o_(o.object()) { retain(); }
   ~Ref() { release(); }
   Ref& operator=(Ref o) noexcept {
     std::swap(p_, o.p_);
+    std::swap(o_, o.o_);
     return *this;
   }
 
@@ -188,6 +219,9 @@ class Ref {
     return *p_;
   }
   T* get() const { return p_; }
+  // A boxed value where the C++ API takes the value: PVector::sub(a, b), line(a.x, ...).
+  operator T&() const { return **this; }
+  Object* object() const { return o_; }  // what is counted: the object, or its box
 
   // for (T x : list) over a Ref to a list
   auto begin() const { return (**this).begin(); }
@@ -195,19 +229,19 @@ class Ref {
 
  private:
   void retain() {
-    if (p_) ++asObject(p_)->refs_;
+    if (o_) ++o_->refs_;
   }
   void release() {
-    if (p_) {
-      Object* o = asObject(p_);
-      if (--o->refs_ == 0) delete o;
-    }
+    if (o_ && --o_->refs_ == 0) delete o_;
   }
+  // Two pointers, so that the class needs T complete only where it is used (a global Ref<Ball>
+  // comes before class Ball in the port): the value, and the counted object holding it.
   T* p_ = nullptr;
+  Object* o_ = nullptr;
 };
 
 template <class T, class U>
-bool operator==(const Ref<T>& a, const Ref<U>& b) { return asObject(a.get()) == asObject(b.get()); }
+bool operator==(const Ref<T>& a, const Ref<U>& b) { return a.object() == b.object(); }
 template <class T, class U>
 bool operator!=(const Ref<T>& a, const Ref<U>& b) { return !(a == b); }
 template <class T>

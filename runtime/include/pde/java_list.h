@@ -41,19 +41,22 @@ bool objectEquals(Object* a, Object* b);  // a.equals(b), a virtual a class may 
 template <class T>
 bool javaEquals(const Ref<T>& a, const Ref<T>& b) {
   if (a.get() == nullptr) return b.get() == nullptr;
-  return objectEquals(asObject(a.get()), asObject(b.get()));
+  if constexpr (boxed<T>) return b.get() != nullptr && *a == *b;  // PVector.equals: the same x, y, z
+  else return objectEquals(a.object(), b.object());
 }
 
 // Walks a list as Java's iterator does: hasNext() is "cursor != size()", next() checks that the
 // list did not change since the loop began.
+// It keeps the line of the for (x : list) that made it: Java names that line when the list
+// changed under the loop.
 template <class List>
 class ListIterator {
  public:
-  ListIterator(const List* list, int cursor) : list_(list), cursor_(cursor), expected_(list->modCount()) {}
+  ListIterator(const List* list, int cursor) : list_(list), cursor_(cursor), expected_(list->modCount()), line_(line) {}
   bool operator!=(const ListIterator&) const { return cursor_ != list_->size(); }
   decltype(auto) operator*() const {
-    if (list_->modCount() != expected_) throwJava("ConcurrentModificationException", "");
-    if (cursor_ >= list_->size()) throwJava("NoSuchElementException", "");
+    if (list_->modCount() != expected_) line = line_, throwJava("ConcurrentModificationException", "");
+    if (cursor_ >= list_->size()) line = line_, throwJava("NoSuchElementException", "");
     return list_->at(cursor_);
   }
   ListIterator& operator++() {
@@ -63,7 +66,7 @@ class ListIterator {
 
  private:
   const List* list_;
-  int cursor_, expected_;
+  int cursor_, expected_, line_;
 };
 
 template <class T>

@@ -31,7 +31,10 @@ int javaHash(float v);   // Float.hashCode: floatToIntBits
 int javaHash(double v);  // Double.hashCode
 int objectHash(Object* o);
 template <class T>
-int javaHash(const Ref<T>& r) { return r.get() ? objectHash(asObject(r.get())) : 0; }
+int javaHash(const Ref<T>& r) {
+  if constexpr (boxed<T>) return 0;  // (a map keyed by vectors: correct, one bucket)
+  else return r.get() ? objectHash(r.object()) : 0;
+}
 
 template <class K, class V>
 class HashMap;
@@ -133,10 +136,10 @@ class HashMap : public Object {
    public:
     class iterator {
      public:
-      iterator(const HashMap* m, std::size_t bucket) : m_(m), bucket_(bucket), expected_(m->mod_) { settle(); }
+      iterator(const HashMap* m, std::size_t bucket) : m_(m), bucket_(bucket), expected_(m->mod_), line_(line) { settle(); }
       bool operator!=(const iterator& o) const { return n_ != o.n_; }
       auto operator*() const {
-        if (m_->mod_ != expected_) throwJava("ConcurrentModificationException", "");
+        if (m_->mod_ != expected_) line = line_, throwJava("ConcurrentModificationException", "");
         if constexpr (What == 0) return n_->key;
         else if constexpr (What == 1) return n_->value;
         else return MapEntry<K, V>(n_);
@@ -158,7 +161,7 @@ class HashMap : public Object {
       const HashMap* m_;
       std::size_t bucket_;
       Node* n_ = nullptr;
-      int expected_;
+      int expected_, line_;
     };
     explicit View(const HashMap* m) : m_(m) {}
     iterator begin() const { return iterator(m_, 0); }

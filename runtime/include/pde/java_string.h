@@ -98,7 +98,8 @@ inline String str(std::nullptr_t) { return String("null"); }
 template <class T>
 String str(const Ref<T>& r) {
   if (r.get() == nullptr) return String("null");
-  return asObject(r.get())->toString();
+  if constexpr (boxed<T>) return String(r->toString());  // PVector: "[ 1.0, 2.0, 0.0 ]"
+  else return r.object()->toString();
 }
 
 // Java's `+` when one side is a String: the other side's text appended.

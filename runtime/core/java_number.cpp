@@ -1,4 +1,4 @@
-// java_format.cpp - Float.toString and Double.toString with the digits Java 17 prints.
+// java_number.cpp - Float.toString and Double.toString with the digits Java 17 prints.
 //
 // Java 17's digits are not always the shortest that read back to the same number (Java 19
 // changed that): println(4.7481155E8f) prints 4.74811552E8 there. Sketches print floats all
@@ -18,16 +18,17 @@
 //  3. Layout: 0.001 <= |v| < 10^7 as "ddd.ddd" (at least one digit after the point), else
 //     "d.dddE[-]x".
 //
-// Checked against a real Java 17 run over 400,000 values of each type (tests/pde).
+// Checked against a real Java 17 run over 700,000 values of each type (tests/pde, pde_number).
+#include "java_number.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "pde/java_string.h"
-
-namespace pde {
+namespace p3d {
 namespace {
 
 // A non-negative big integer (base 2^32, least significant word first), just the operations the
@@ -141,7 +142,7 @@ void integerDigits(std::uint64_t value, int insignificant, Digits& out) {
     decExp += insignificant;
     if (residue >= (p10 >> 1)) value++;
   }
-  char buf[24];
+  char buf[24] = {};
   int n = 0;
   while (value) {
     buf[n++] = char('0' + value % 10);
@@ -149,7 +150,7 @@ void integerDigits(std::uint64_t value, int insignificant, Digits& out) {
   }
   int lead = n;  // digits before the point
   int first = 0;
-  while (buf[first] == '0') first++;  // trailing zeros (buf is reversed)
+  while (first < n && buf[first] == '0') first++;  // trailing zeros (buf is reversed)
   out.n = 0;
   for (int i = n - 1; i >= first; i--) out.d[out.n++] = buf[i];
   out.decExponent = decExp + lead;
@@ -370,7 +371,4 @@ std::string javaFloatText(float v) {
   return layout(negative, toDigits(binExp - 127, std::uint64_t(fract) << 29, significantBits));
 }
 
-String floatToString(float v) { return String(javaFloatText(v)); }
-String doubleToString(double v) { return String(javaDoubleText(v)); }
-
-}  // namespace pde
+}  // namespace p3d

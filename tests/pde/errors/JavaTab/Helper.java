@@ -1,0 +1,2 @@
+// ERROR: a .java tab
+public class Helper {}

@@ -1,0 +1,2 @@
+// A sketch with a .java tab.
+void setup() {}

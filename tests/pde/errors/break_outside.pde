@@ -1,0 +1,4 @@
+// break outside a loop.
+void setup() {
+  break;  // ERROR: break outside a loop
+}

@@ -1,0 +1,3 @@
+// An enum.
+enum Mode { DRAW, ERASE }  // ERROR: an enum
+void setup() {}

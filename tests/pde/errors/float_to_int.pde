@@ -1,0 +1,4 @@
+// A float where an int is needed.
+void setup() {
+  int x = random(10);  // ERROR: write int(...) to drop the fraction
+}

@@ -1,0 +1,3 @@
+// A Processing type not in this runtime.
+PImage img;  // ERROR: not in this runtime yet
+void setup() {}

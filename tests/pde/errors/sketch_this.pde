@@ -1,0 +1,4 @@
+// this in a sketch function.
+void setup() {
+  println(this);  // ERROR: this outside a class
+}

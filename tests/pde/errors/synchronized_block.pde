@@ -1,0 +1,5 @@
+// synchronized.
+void setup() {
+  synchronized (this) {  // ERROR: synchronized: not supported
+  }
+}

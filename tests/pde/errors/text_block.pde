@@ -1,0 +1,6 @@
+// A text block.
+void setup() {
+  String s = """  // ERROR: a text block
+    hello
+    """;
+}

@@ -1,0 +1,4 @@
+// throw.
+void setup() {
+  throw new RuntimeException("stop");  // ERROR: throw: not supported
+}

@@ -1,0 +1,4 @@
+// var.
+void setup() {
+  var x = 5;  // ERROR: write the variable
+}
