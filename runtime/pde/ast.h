@@ -17,11 +17,14 @@ struct ClassInfo;
 
 // Reads and writes of the world outside a function's locals, by region: an expression's
 // evaluation order matters only where one side writes a region the other reads or writes.
+// kVars is the objects' fields and the arrays' and lists' elements; the sketch's own variables
+// (and static fields) are followed one by one, as locals are.
 enum Region : unsigned { kVars = 1, kRandom = 2, kOutput = 4, kDraw = 8 };
 struct Effects {
   unsigned reads = 0, writes = 0;
   bool throws = false;                  // may stop the sketch with a Java exception
-  std::vector<const Var*> localsRead, localsWritten;
+  std::vector<const Var*> localsRead, localsWritten;    // locals and parameters
+  std::vector<const Var*> globalsRead, globalsWritten;  // the sketch's variables, static fields
   void add(const Effects& o);
   bool any() const { return reads || writes || throws || !localsRead.empty() || !localsWritten.empty(); }
   bool pure() const { return !writes && localsWritten.empty(); }

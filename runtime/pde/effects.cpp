@@ -15,32 +15,42 @@
 
 namespace pde2cpp {
 
+namespace {
+void merge(std::vector<const Var*>& into, const std::vector<const Var*>& from) {
+  for (const Var* v : from)
+    if (std::find(into.begin(), into.end(), v) == into.end()) into.push_back(v);
+}
+bool shared(const std::vector<const Var*>& a, const std::vector<const Var*>& b) {
+  for (const Var* v : a)
+    if (std::find(b.begin(), b.end(), v) != b.end()) return true;
+  return false;
+}
+}  // namespace
+
 void Effects::add(const Effects& o) {
   reads |= o.reads;
   writes |= o.writes;
   throws = throws || o.throws;
-  for (const Var* v : o.localsRead)
-    if (std::find(localsRead.begin(), localsRead.end(), v) == localsRead.end()) localsRead.push_back(v);
-  for (const Var* v : o.localsWritten)
-    if (std::find(localsWritten.begin(), localsWritten.end(), v) == localsWritten.end()) localsWritten.push_back(v);
+  merge(localsRead, o.localsRead);
+  merge(localsWritten, o.localsWritten);
+  merge(globalsRead, o.globalsRead);
+  merge(globalsWritten, o.globalsWritten);
 }
 
 bool conflict(const Effects& a, const Effects& b) {
   if ((a.writes & (b.reads | b.writes)) || (b.writes & a.reads)) return true;
   // a Java exception stops the sketch: what was printed before it is seen
   if ((a.throws && (b.writes & kOutput)) || (b.throws && (a.writes & kOutput))) return true;
-  for (const Var* v : a.localsWritten)
-    if (std::count(b.localsRead.begin(), b.localsRead.end(), v) || std::count(b.localsWritten.begin(), b.localsWritten.end(), v))
-      return true;
-  for (const Var* v : b.localsWritten)
-    if (std::count(a.localsRead.begin(), a.localsRead.end(), v)) return true;
-  return false;
+  return shared(a.localsWritten, b.localsRead) || shared(a.localsWritten, b.localsWritten) ||
+         shared(b.localsWritten, a.localsRead) || shared(a.globalsWritten, b.globalsRead) ||
+         shared(a.globalsWritten, b.globalsWritten) || shared(b.globalsWritten, a.globalsRead);
 }
 
 namespace {
 
 bool sameEffects(const Effects& a, const Effects& b) {
-  return a.reads == b.reads && a.writes == b.writes && a.throws == b.throws;
+  return a.reads == b.reads && a.writes == b.writes && a.throws == b.throws &&
+         a.globalsRead.size() == b.globalsRead.size() && a.globalsWritten.size() == b.globalsWritten.size();
 }
 
 class EffectPass {
@@ -103,12 +113,19 @@ class EffectPass {
         if (e.var) {
           if (e.var->kind == Var::Local || e.var->kind == Var::Param) r.localsRead.push_back(e.var);
           else if (e.var->kind == Var::Api) r.reads |= e.var->isFinal ? 0 : (e.var->api ? e.var->api->reads : 0u);
-          else if (!e.var->isFinal || !e.var->constant) r.reads |= kVars;
+          else if (e.var->isFinal && e.var->constant) break;
+          else if (e.var->kind == Var::Global || e.var->isStatic) r.globalsRead.push_back(e.var);
+          else r.reads |= kVars;  // a field of this object
         }
         break;
       case EK::Field:
         if (e.var) {
-          if (!(e.var->isFinal && e.var->constant)) r.reads |= kVars;
+          if (e.var->isFinal && e.var->constant) {
+          } else if (e.var->isStatic && e.var->kind == Var::Field) {
+            r.globalsRead.push_back(e.var);
+          } else if (e.var->kind != Var::Api) {
+            r.reads |= kVars;
+          }
           if (!e.kids[0]->staticRef && e.kids[0]->kind != EK::This) r.throws = true;
         } else {
           r.throws = true;  // array.length: null
@@ -137,9 +154,9 @@ class EffectPass {
             r.throws = r.throws || e.func->effects.throws;
           } else {
             Effects c = callee(e.func);
-            r.reads |= c.reads;
-            r.writes |= c.writes;
-            r.throws = r.throws || c.throws;
+            c.localsRead.clear();
+            c.localsWritten.clear();
+            r.add(c);
           }
         } else if (e.text == "int" || e.text == "float" || e.text == "char" || e.text == "byte" || e.text == "boolean") {
           // pure conversions
@@ -157,9 +174,9 @@ class EffectPass {
         setOrder(e, ops, index);
         if (e.t && e.t->kind == Type::Class) {
           Effects c = construct(e.t->cls, e.func);
-          r.reads |= c.reads;
-          r.writes |= c.writes;
-          r.throws = r.throws || c.throws;
+          c.localsRead.clear();
+          c.localsWritten.clear();
+          r.add(c);
         } else if (e.func) {
           r.throws = r.throws || e.func->effects.throws;
         }
@@ -216,6 +233,12 @@ class EffectPass {
     if (target.kind == EK::Name && target.var && (target.var->kind == Var::Local || target.var->kind == Var::Param)) {
       r.localsWritten.push_back(target.var);
       if (reads) r.localsRead.push_back(target.var);
+      return;
+    }
+    if ((target.kind == EK::Name || target.kind == EK::Field) && target.var &&
+        (target.var->kind == Var::Global || (target.var->kind == Var::Field && target.var->isStatic))) {
+      r.globalsWritten.push_back(target.var);
+      if (reads) r.globalsRead.push_back(target.var);
       return;
     }
     if (target.kind == EK::Index) r.throws = true;

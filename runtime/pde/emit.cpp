@@ -323,9 +323,15 @@ void Emitter::classDef(ClassInfo* c) {
   line(" public:");
   depth_++;
   if (c->isInterface) line("virtual ~" + c->cpp + "() = default;");
+  Pos prev = d.pos;
+  auto gap = [&](Pos at, Pos end) {  // the student's blank line between two members stays
+    if (prev.line > 0 && at.line > prev.line + 1 && !lastLineBlank()) raw("\n");
+    prev = end;
+  };
   for (auto [kind, index] : d.order) {
     if (kind == 'f') {
       Field& f = d.fields[std::size_t(index)];
+      gap(f.pos, f.end);
       commentsBefore(f.pos);
       const Type* t = nullptr;
       std::vector<std::string> parts;
@@ -354,6 +360,7 @@ void Emitter::classDef(ClassInfo* c) {
       trailingComments(f.end);
     } else if (kind == 'm') {
       Method& md = *d.methods[std::size_t(index)];
+      gap(md.pos, md.end);
       if (needsLater(md, c)) later_.push_back({md.func, &md});  // declared here, written after the classes
       method(md.func, md, true, false);
     }

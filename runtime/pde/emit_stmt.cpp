@@ -121,6 +121,19 @@ void Emitter::marker(Pos at) {
 }
 
 void Emitter::body(Stmt& block, Func* f, Method* md) {
+  bool empty = block.body.empty() || (block.body.size() == 1 && md && md->isCtor && !(f->kind == Func::Ctor && f->thisEscapes) &&
+                                      block.body[0]->kind == SK::Expr && block.body[0]->expr->kind == EK::Call &&
+                                      !block.body[0]->expr->kids[0] &&
+                                      (block.body[0]->expr->text == "super" || block.body[0]->expr->text == "this"));
+  if (empty && opt_.print && !(f->isCallback && f->name == "setup" && (!prologue_.empty() || m_.has("settings")))) {
+    // an empty body: {} on the header's line
+    if (!block.body.empty()) commentsBefore(block.body[0]->pos);
+    commentsBefore(Pos{block.end.tab, block.end.line, block.end.col - 1});
+    out_.pop_back();
+    out_ += "}\n";
+    trailingComments(block.end);
+    return;
+  }
   depth_++;
   prevStmtEnd_ = block.pos;
   if (!opt_.print) {
