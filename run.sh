@@ -10,12 +10,16 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
-watch=0
+watch=0 pdecpp=""
 if [ "${1:-}" = --watch ]; then watch=1; shift; fi
 sketch="${1:-shininess}"; shift || true
 scripts/deps.sh build
 
 # A path (a folder, or a .pde/.cpp file in its folder): built out of the tree, build/run/NAME.
+if [[ "$sketch" == */* || "$sketch" == *.pde ]] && [ ! -e "$sketch" ]; then
+  echo "run.sh: no sketch at $sketch (give a sketch folder, its main .pde, or a sketch's name)" >&2
+  exit 2
+fi
 if [ -d "$sketch" ] || [[ "$sketch" == *.pde || "$sketch" == *.cpp ]]; then
   folder=$(cd "$(dirname "$sketch")" && pwd)/$(basename "$sketch")
   [ -d "$sketch" ] || folder=$(dirname "$folder")
@@ -26,6 +30,7 @@ if [ -d "$sketch" ] || [[ "$sketch" == *.pde || "$sketch" == *.cpp ]]; then
     exit 2
   fi
   target="run_$name" exe="$root/build/run/$name" watched=("$folder")
+  [ -f "$folder/$name.pde" ] && pdecpp="$root/build/pde/$target/$name.cpp"
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DP3D_SKETCH="$folder" >/dev/null
 else
   target=$sketch exe="$root/build/bin/$sketch" watched=()
@@ -35,6 +40,20 @@ else
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
 build() { cmake --build build -j"$(nproc)" --target "$target"; }
+
+# --watch rebuilds with the build's own commands for this one sketch (compile_commands.json,
+# the target's link.txt): make's walk over the whole project costs more than the compile itself
+# (3-5 s of 6-9 s here). 1: no such commands (then the cmake build), 2: the sketch has errors.
+quick_build() {
+  [ "${RUN_SH_WATCH_CMAKE:-0}" = 1 ] && return 1  # (for tests/pde/bench_watch.sh's comparison)
+  [ -f build/compile_commands.json ] && [ -f "build/CMakeFiles/$target.dir/link.txt" ] || return 1
+  if [ -n "$pdecpp" ]; then build/bin/pde2cpp -o "$pdecpp" "$folder" || return 2; fi
+  local cmds
+  cmds=$(grep "\"command\": .*CMakeFiles/$target.dir/" build/compile_commands.json |
+         sed 's/^ *"command": "//; s/",\{0,1\}$//; s/\\"/"/g')
+  [ -n "$cmds" ] || return 1
+  (cd build && while IFS= read -r c; do eval "$c" || exit 2; done <<<"$cmds" && eval "$(cat "CMakeFiles/$target.dir/link.txt")") || return 2
+}
 
 if [ $watch -eq 0 ]; then
   build
@@ -61,7 +80,10 @@ while true; do
   [ "$now" = "$last" ] && continue
   last=$now
   echo "run.sh: --watch: a change; rebuilding $target" >&2
-  if ! build; then
+  rc=0
+  quick_build || rc=$?
+  if [ $rc -eq 1 ]; then build && rc=0 || rc=2; fi
+  if [ $rc -ne 0 ]; then
     echo "run.sh: --watch: the build failed; the old window stays (fix and save again)" >&2
     continue
   fi
