@@ -44,6 +44,11 @@ bool Checker::assignable(const Type* from, const Type* to, const Expr* e) const 
 }
 
 void Checker::require(Expr& e, const Type* to, const std::string& context) {
+  if (e.t && e.t->kind == Type::Null && to->kind == Type::Boxed) {
+    d_.error(e.pos, "null as " + to->a() + ": the port keeps " + to->java() + " values as plain " + to->elem->java() +
+                        "s, which cannot be null; use a separate boolean (or containsKey() for a map)");
+    return;
+  }
   if (!e.t || e.t->isError() || to->isError() || assignable(e.t, to, &e)) return;
   std::string hint;
   if (e.t->isFloating() && to->isIntegral()) hint = ": write int(...) to drop the fraction";
@@ -785,6 +790,9 @@ const Type* Checker::binary(Expr& e, Ctx& c) {
     if (ua->isNumeric() && ub->isNumeric() && (a->isPrimitive() || b->isPrimitive())) return T.prim(Type::Boolean);
     if (ua->kind == Type::Boolean && ub->kind == Type::Boolean && (a->isPrimitive() || b->isPrimitive())) return T.prim(Type::Boolean);
     if (a->isReference() && b->isReference()) {
+      if ((a->kind == Type::Boxed && b->kind == Type::Null) || (b->kind == Type::Boxed && a->kind == Type::Null))
+        return fail(e.pos, op + " null on " + (a->kind == Type::Boxed ? a : b)->a() + ": the port keeps these as plain numbers, "
+                               "never null (a map's get() of a missing key stops the sketch): test map.containsKey(key) first");
       if (a->kind == Type::Null || b->kind == Type::Null) return T.prim(Type::Boolean);
       if (a->kind == Type::String && b->kind == Type::String)
         return fail(e.pos, op + " on two Strings compares which objects they are, not their text, and the answer depends on "

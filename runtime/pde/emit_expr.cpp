@@ -277,7 +277,7 @@ std::string Emitter::printCall(const Expr& e) {
   std::string fn = line ? "println" : "print";
   std::vector<const Expr*> as;
   for (std::size_t i = 1; i < e.kids.size(); i++) as.push_back(e.kids[i].get());
-  if (as.empty()) return fn + "(\"\")";
+  if (as.empty()) return line ? "println()" : "print(\"\")";
   auto direct = [](const Type* t) {
     const Type* u = t->kind == Type::Boxed ? t->elem : t;
     return u->kind == Type::String || u->kind == Type::Int || u->kind == Type::Long || u->kind == Type::Boolean;

@@ -196,6 +196,7 @@ bool Emitter::opened(Stmt& b, const std::string& header, Pos headerPos, bool for
     line(header + " {", headerPos);
     trailingComments(headerPos);
     depth_++;
+    prevStmtEnd_ = b.pos;
     for (auto& s : b.body) stmt(*s);
     commentsBefore(Pos{b.end.tab, b.end.line, b.end.col - 1});
     depth_--;
@@ -263,6 +264,9 @@ void Emitter::localDecl(Stmt& s) {
       }
       std::string p = v.var->cpp;
       if (v.init) p += " = " + (v.init->kind == EK::ArrayLit ? arrayLit(*v.init, t) : expr(*v.init));
+      // Java rejects reading a local before it is set; C++ would read garbage: give it Java's zero
+      else if (t->kind == Type::Boolean) p += " = false";
+      else if (t->isPrimitive()) p += " = 0";
       if (v.init && v.init->eff.throws) throws = true;
       parts.push_back(p);
       if (!temps.empty()) {
@@ -300,6 +304,7 @@ void Emitter::stmtBody(Stmt& s) {
     case SK::Block:
       line("{", s.pos);
       depth_++;
+      prevStmtEnd_ = s.pos;
       for (auto& b : s.body) stmt(*b);
       commentsBefore(Pos{s.end.tab, s.end.line, s.end.col - 1});
       depth_--;
@@ -354,6 +359,7 @@ void Emitter::stmtBody(Stmt& s) {
       line("do {", s.pos);
       depth_++;
       Stmt& b = *s.body[0];
+      prevStmtEnd_ = b.pos;
       if (b.kind == SK::Block) {
         for (auto& x : b.body) stmt(*x);
         commentsBefore(Pos{b.end.tab, b.end.line, b.end.col - 1});
@@ -482,6 +488,7 @@ void Emitter::switchStmt(Stmt& s) {
     depth_++;
     if (declares) line("{");
     if (declares) depth_++;
+    prevStmtEnd_ = c.pos;
     for (auto& b : c.body) stmt(*b);
     if (declares) depth_--;
     if (declares) line("}");

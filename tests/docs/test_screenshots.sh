@@ -46,6 +46,9 @@ done
 for f in "$src"/sketches/*.cpp "$src"/sketches/*/; do
   [ -e "$f" ] || continue
   name=$(basename "${f%.cpp}")
+  # a folder of sketch folders (sketches/pde: the chapter's .pde originals, whose pictures the
+  # pde_pixels test holds equal to the C++ ports') is not a sketch of its own
+  [ -f "$f" ] || [ -f "$f/$name.cpp" ] || [ -f "$f/$name.pde" ] || continue
   if has "docs/images/$name.png"; then ok "sketch $name has its screenshot listed"; else bad "sketch $name: no docs/images/$name.png in docs/screenshots.list"; fi
 done
 

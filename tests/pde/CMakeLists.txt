@@ -58,3 +58,8 @@ mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/number' && javac -d '${CMAKE_CURRENT_BINAR
 '${CMAKE_CURRENT_SOURCE_DIR}/java/NumberText.java' && java -cp '${CMAKE_CURRENT_BINARY_DIR}/number' NumberText 400000 \
 | '$<TARGET_FILE:pde_number_text>'")
 set_tests_properties(pde_number PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# A C++ error in a translated sketch names the .pde file and line.
+add_test(NAME pde_lines
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_lines.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/sketches/pde/ambient pde_ambient)
