@@ -119,9 +119,18 @@ void Emitter::assignComments() {
   }
 }
 
-// The comments that belong to the construct at `at`.
-void Emitter::commentsBefore(Pos at) {
-  if (at.tab < 0 || std::size_t(at.tab) >= lexed_.size()) return;
+// The line of the first comment that belongs to the construct at `at` (its own line if none).
+int Emitter::firstCommentLine(Pos at) const {
+  if (at.tab < 0 || std::size_t(at.tab) >= lexed_.size()) return at.line;
+  const auto& cs = lexed_[std::size_t(at.tab)].comments;
+  for (std::size_t k = 0; k < cs.size(); k++)
+    if (!emitted_[std::size_t(at.tab)][k] && same(owner_[std::size_t(at.tab)][k], at)) return cs[k].pos.line;
+  return at.line;
+}
+
+// The comments that belong to the construct at `at`; returns the last one's end line (or -1).
+int Emitter::commentsBefore(Pos at) {
+  if (at.tab < 0 || std::size_t(at.tab) >= lexed_.size()) return -1;
   const auto& cs = lexed_[std::size_t(at.tab)].comments;
   int lastLine = -1;
   for (std::size_t k = 0; k < cs.size(); k++) {
@@ -133,6 +142,7 @@ void Emitter::commentsBefore(Pos at) {
     for (const std::string& l : commentLines(c.text)) raw(indent() + l + "\n");
     lastLine = c.end.line;
   }
+  return lastLine;
 }
 
 // Comments after the code on `end`'s line, appended to the line just written.

@@ -113,7 +113,7 @@ bool memberNamed(const ClassInfo* c, const std::string& n) {
 std::string Emitter::expr(const Expr& e, bool exact) {
   if (auto it = tempOf_.find(&e); it != tempOf_.end()) return it->second;
   if (inLambda_.count(&e)) return lambdaFor(e);
-  if (!e.hoist.empty()) {
+  if (!e.hoist.empty() && !planned_.count(&e)) {
     // operands that Java evaluates first, in a place the statement planner did not reach
     bool missing = false;
     if (e.kind == EK::Assign) {
@@ -231,6 +231,10 @@ std::string Emitter::receiver(const Expr& r) {
   if (t->kind == Type::Array) return expr(r) + ".";
   if (t->kind == Type::Lib && !t->lib->byRef) return expr(r) + ".";
   if (r.kind == EK::New) return typeFor(t) + "(" + expr(r) + ")->";  // owned, so freed after use
+  // a PVector method's result is a C++ PVector (or PVector&, the vector itself), not a Ref
+  if (r.kind == EK::Call && r.func && r.func->kind == Func::Api && r.func->libOwner && !r.func->libOwner->cpp.empty() &&
+      t->kind == Type::Lib && r.func->ret == t)
+    return expr(r) + ".";
   return expr(r) + "->";
 }
 
@@ -367,8 +371,25 @@ std::string Emitter::call(const Expr& e) {
     std::string head = recv && !recv->staticRef ? receiver(*recv) + cpp : cpp;
     if (f->isStatic && f->libOwner && !f->libOwner->cpp.empty()) head = f->libOwner->cpp + "::" + cpp;  // PVector::sub
     std::string s = head + "(" + callArgs(e, 1, f, over || f->api->floatArgs) + ")";
-    // Java's v.add(w) is v itself: used as a value, the port names v again (C++ returns PVector&)
-    if (f->api->returnsThis && !statementTop_.count(&e) && !receiverUse_.count(&e) && recv) s = "(" + s + ", " + expr(*recv) + ")";
+    // Java's v.add(w) is v itself: used as a value, the port names v again (C++ returns PVector&,
+    // which a Ref would copy): (v->add(w), v), or through a temporary when v is an expression
+    if (f->api->returnsThis && !statementTop_.count(&e) && !receiverUse_.count(&e) && recv) {
+      const Expr* root = recv;
+      while (root->kind == EK::Call && root->func && root->func->api && root->func->api->returnsThis && root->kids[0])
+        root = root->kids[0].get();
+      if (simple(*root) || (root->kind == EK::Name && root->var) ||
+          (root->kind == EK::Field && root->kids[0]->kind == EK::This)) {
+        s = "(" + s + ", " + expr(*root) + ")";
+      } else {
+        std::string self = tempName("self");
+        std::string rootText = expr(*root);
+        tempOf_[root] = self;
+        receiverUse_.erase(&e);
+        statementTop_.insert(&e);  // written once more, now as a statement of the lambda
+        s = "[&] { " + typeFor(root->t) + " " + self + " = " + rootText + "; " + expr(e) + "; return " + self + "; }()";
+        tempOf_.erase(root);
+      }
+    }
     return s;
   }
   std::string head;

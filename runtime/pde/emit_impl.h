@@ -22,7 +22,8 @@ class Emitter {
   void raw(const std::string& text);                   // text as is (ends with \n)
   void syncLine(Pos at);                               // #line before text from `at`
   void assignComments();
-  void commentsBefore(Pos at);                         // the sketch's comments that belong to `at`
+  int commentsBefore(Pos at);                          // the sketch's comments that belong to `at`
+  int firstCommentLine(Pos at) const;
   void trailingComments(Pos end);                      // comments on `end`'s line after it
   std::string indent() const { return std::string(std::size_t(depth_) * 2, ' '); }
   std::string fileOf(int tab) const;
@@ -97,6 +98,7 @@ class Emitter {
   std::set<std::string> temps_;           // temporaries of the function being written
   std::map<const Expr*, std::string> tempOf_;  // hoisted operand -> its temporary
   std::set<const Expr*> inLambda_;        // nodes written with their own evaluation order
+  std::set<const Expr*> planned_;         // nodes whose temporaries are planned (or need none)
   std::string loopLabel_;                 // the label of the loop being written (break/continue L)
   std::vector<std::string> tempLines_;    // temporaries for the next statement (an if's body)
   std::vector<Expr*> prologue_;           // field initialisers run at the start of setup()

@@ -48,6 +48,7 @@ void planOrder(Emitter& em, Expr& e, bool conditional, std::vector<std::string>&
     em.inLambda_.insert(&e);
     return;
   }
+  if (!e.hoist.empty()) em.planned_.insert(&e);  // its order is settled: written as planned
   bool logical = e.kind == EK::Binary && (e.text == "&&" || e.text == "||");
   auto declare = [&](Expr& k, const std::string& base, const Type* type) {
     if (em.tempOf_.count(&k)) return;
@@ -287,16 +288,18 @@ void Emitter::localDecl(Stmt& s) {
 }
 
 void Emitter::stmt(Stmt& s) {
-  // the student's blank lines between statements stay
-  if (prevStmtEnd_.tab == s.pos.tab && prevStmtEnd_.line > 0 && s.pos.line > prevStmtEnd_.line + 1 && !lastLineBlank())
+  // the student's blank lines between statements (and their comments) stay
+  int first = firstCommentLine(s.pos);
+  if (prevStmtEnd_.tab == s.pos.tab && prevStmtEnd_.line > 0 && first > prevStmtEnd_.line + 1 && !lastLineBlank())
     raw("\n");
+  int lastComment = commentsBefore(s.pos);
+  if (lastComment > 0 && s.pos.line > lastComment + 1 && !lastLineBlank()) raw("\n");
   prevStmtEnd_ = s.pos;
   stmtBody(s);
   prevStmtEnd_ = s.end;
 }
 
 void Emitter::stmtBody(Stmt& s) {
-  commentsBefore(s.pos);
   std::string mark = !opt_.print && stmtNeedsMarker(s) ? "pde::line = " + std::to_string(s.pos.line) + "; " : "";
   for (const std::string& t : tempLines_) line(t, s.pos);
   tempLines_.clear();
