@@ -151,6 +151,17 @@ void draw() {
     case '3': perspective(0, 4 / 3.0f, 10, 1000); defaultSphere(); break;
     case '4': perspective(PI / 3, 4 / 3.0f, 10, 5); defaultSphere(); break;
     case '5': ortho(0, 0, 0, 0); defaultSphere(); break;
+    // issue 18's calls (2D primitives, colorMode, noise): one message each, the sketch goes on
+    case '9': colorMode(RGB, 0); defaultSphere(); break;             // ignored: as the default
+    case '0': ellipse(0, 0, -80, -60); break;                        // == ellipse(0, 0, 80, 60)
+    case '!': ellipse(0, 0, 80, 60); break;
+    case '@': rect(NAN, 0, 50, 50); break;                           // not drawn
+    case '%': rect(-40, -30, 80, 60, -10); break;                    // == square corners
+    case '&': rect(-40, -30, 80, 60); break;
+    case '(': arc(0, 0, 100, 100, -1e30f, 0); break;                 // no endless loop
+    case ')': noiseDetail(1 << 30); rect(-40, -30, 80, 60 * noise(frameCount)); break;
+    case '+': bezierDetail(-5); bezier(-60, -40, 60, -40, 60, 40, -60, 40); break;  // detail 1
+    case '=': bezierDetail(1); bezier(-60, -40, 60, -40, 60, 40, -60, 40); break;
     default: defaultSphere(); break;
   }
 }

@@ -55,6 +55,8 @@ run far_x 3 N; run far_z 3 O; run far_dot 3 Q; run behind 3 R
 run mirror_x 3 S; run mirror_xy 3 V; run mirror_xyz 3 W; run rot_pi 3 X
 run translate_nan 3 Y; run scale_inf 3 Z; run rotate_nan 3 6
 run camera_eye 3 1; run camera_up 3 2; run persp_fov0 3 3; run persp_far 3 4; run ortho_empty 3 5
+run cm_max0 5 9; run ell_neg 5 0; run ell_pos 5 '!'; run rect_nan 5 @; run rect_rneg 5 %; run rect_sq 5 '&'
+run arc_far 3 '('; run noise_oct 3 ')'; run bez_neg 3 +; run bez_1 3 =
 run size_twice 5 - size_twice
 run size_zero  5 - size_zero
 run size_100   5 - size_100
@@ -194,6 +196,15 @@ check "roughness(0.3): no message" 'quiet rough03'
 check "control: a red directionalLight with a direction changes the picture" 'differs ctl_dirlight default'
 check "control: roughness(0.05) differs from roughness(0.3)" 'differs ctl_rough rough03'
 check "control: PHONG_SPECULAR differs from PROCESSING_SPECULAR" 'differs ctl_model modelphong'
+
+# issue 18: 2D primitives, colorMode, noise, curves
+check "colorMode(RGB, 0) is ignored: the default picture, one message" 'same cm_max0 default && once cm_max0 "colorMode(RGB, 0, 0, 0, 0): every maximum must be a positive number; ignored"'
+check "ellipse with negative sizes == the positive ellipse, silent" 'same ell_neg ell_pos && differs ell_pos bg && quiet ell_neg'
+check "rect(NAN, ...): background, one message" 'same rect_nan bg && once rect_nan "rect(nan, 0, 50, 50): the values must be finite numbers; not drawn"'
+check "rect with a negative corner radius == square corners, one message" 'same rect_rneg rect_sq && differs rect_sq bg && once rect_rneg "corner radii must be 0 or more"'
+check "arc from -1e30: drawn, exit 0, silent" 'exits0 arc_far && differs arc_far bg && quiet arc_far'
+check "noiseDetail(2^30): 64 octaves, one message" 'exits0 noise_oct && once noise_oct "noiseDetail(1073741824): more than 64 octaves add nothing a float can hold; using 64"'
+check "bezierDetail(-5) == bezierDetail(1), one message" 'same bez_neg bez_1 && once bez_neg "bezierDetail(-5): the detail must be 1..10000; using 1"'
 
 # no run may leave an error behind: every run exited 0
 allzero=1
