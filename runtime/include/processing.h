@@ -118,7 +118,7 @@ extern int width;       // sketch width in pixels (100 until size() is called)
 extern int height;      // sketch height in pixels
 extern int frameCount;  // 0 during setup(), 1 in the first draw()
 extern float frameRate; // the measured frame rate (a moving average; 60 at the start)
-extern bool focused;    // true: the sketch has the keyboard (always true headless)
+extern bool focused;    // Processing: whether the window has the keyboard; always true here
 
 void size(int w, int h);                // Processing's default (2D) renderer: drawn by P3D
 void size(int w, int h, int renderer);  // P3D (or P2D, JAVA2D: drawn by P3D)
