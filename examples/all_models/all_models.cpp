@@ -10,10 +10,12 @@
 //                 BLINN_SPECULAR          max(N.H, 0)^n, only where N.L > 0
 //     bottom row  BLINN_GAUSSIAN          exp(-(xi / m)^2)                       (Blinn 1977)
 //                 BLINN_TROWBRIDGE_REITZ  (m^2 / (cos^2(xi) (m^2 - 1) + 1))^2    (Blinn 1977)
-//                 COOK_TORRANCE           F D G / (N.V), Beckmann D, Fresnel F   (eq. 13.3)
+//                 COOK_TORRANCE           pi rho_s (N.L) = F D G / (N.V): rho_s of eq. 13.3
+//                                         (Beckmann D, Fresnel F) turned into the light it
+//                                         reflects, in the units of Processing's diffuse term
 //
 //   Here n = 50 and m = 0.2 (the Gaussian matches cos^n(xi) when n = 2/m^2). Cook-Torrance
-//   uses a dielectric, refractiveIndex(1.5) like plastic or glass: Fresnel says such a surface
+//   uses a dielectric, refractiveIndex(1.5) (eta = 1.5) like plastic or glass: Fresnel says such a surface
 //   reflects only 4 % of the light head-on, so its highlight is dim unless the light grazes.
 //
 // Source: section 13.2 of the chapter (figures 13.3, 13.4 and 13.5 in one picture).
@@ -21,6 +23,9 @@
 // Controls
 //   mouse        moves the directional light (as ambient.pde)
 //   f / g / p    FLAT_SHADING / GOURAUD_SHADING / PHONG_SHADING (default) for all six
+//
+// On screen: each sphere's model, its formula and parameter; the shading method and the detail
+// at the top.
 //
 // What to look for
 //   Phong's (R.V)^n highlight is half as wide as Blinn's (N.H)^n for the same n: the angle
@@ -44,11 +49,11 @@ const char* methodName(int m) {
 void report() {
     println(std::string("top: PROCESSING_SPECULAR, PHONG_SPECULAR, BLINN_SPECULAR (n = 50) | "
                         "bottom: BLINN_GAUSSIAN, BLINN_TROWBRIDGE_REITZ (m = 0.2), "
-                        "COOK_TORRANCE (m = 0.2, n = 1.5) | ") + methodName(method));
+                        "COOK_TORRANCE (m = 0.2, eta = 1.5) | ") + methodName(method));
 }
 
 void setup() {
-    size(720, 480, P3D);
+    size(720, 530, P3D);
     noStroke();
     report();
 }
@@ -67,6 +72,29 @@ void longLens() {
     float eyeZ = 4 * (height / 2.0f) / tan(PI / 6);
     camera(width / 2.0f, height / 2.0f, eyeZ, width / 2.0f, height / 2.0f, 0, 0, 1, 0);
     perspective(2 * atan(tan(PI / 6) / 4), float(width) / height, eyeZ / 10, eyeZ * 10);
+}
+
+// The labels, in window pixels (the long lens maps the plane z = 0 as the default camera does).
+void labels() {
+    const char* names[6] = {"PROCESSING_SPECULAR", "PHONG_SPECULAR", "BLINN_SPECULAR",
+                            "BLINN_GAUSSIAN", "BLINN_TROWBRIDGE_REITZ", "COOK_TORRANCE"};
+    const char* terms[6] = {"(N·H)^n, also where N·L < 0   n = 50", "(R·V)^n   n = 50", "(N·H)^n where N·L > 0   n = 50",
+                            "exp(-(ξ/m)²)   m = 0.2", "ellipsoid facets   m = 0.2", "F D G / (N·V)   m = 0.2, η = 1.5"};
+    noLights();
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, TOP);
+    text(std::string(methodName(method)) + " (f g p)   sphereDetail(40)   one plastic, one light, six models", width / 2, 8);
+    textAlign(CENTER, BASELINE);
+    for (int i = 0; i < 6; i++) {
+        float x = width * (i % 3 + 0.5f) / 3, y = height * (i / 3 + 1.0f) / 2 - 22;
+        textSize(13);
+        fill(230);
+        text(names[i], x, y);
+        textSize(12);
+        fill(180);
+        text(terms[i], x, y + 15);
+    }
 }
 
 void draw() {
@@ -90,4 +118,5 @@ void draw() {
         sphere(95);
         popMatrix();
     }
+    labels();
 }

@@ -10,8 +10,9 @@
 //   and the light, and nothing tells it that the sphere stands in the way. Press s.
 //
 //   The shadow is drawn by planar projection: the sphere squashed onto the floor plane along
-//   the rays from the point light (the matrix M = (p.l) I - l p^T for the floor plane p and the
-//   light l, given to applyMatrix()), and drawn in the colour the floor has where the light
+//   the rays from the point light (the matrix M = l p^T - (p.l) I for the floor plane p and the
+//   light l, given to applyMatrix(); the textbook's (p.l) I - l p^T is the same projection
+//   times -1, see draw()), and drawn in the colour the floor has where the light
 //   does not reach: ambient light only. That is exact for a point light and a flat floor; a
 //   shadow map (render the depth seen from the light, then test each pixel against it) does
 //   the same for any receiver.

@@ -175,7 +175,7 @@ void draw() {
     text("ρs = F/π · D G / ((N·L)(N·V))", x, y + 212);
     text(fmt("   = %.4f", rho), x, y + 234);
     fill(170);
-    text(fmt("F(V·H) = %.4f", F) + fmt("   (n = %.2f)", eta), x, y + 256);
+    text(fmt("F(V·H) = %.4f", F) + fmt("   (η = %.2f)", eta), x, y + 256);
     text(fmt("D(ξ) = %.4f", D) + fmt("   (Beckmann, m = %.2f)", m), x, y + 278);
     text(fmt("G = %.4f", G), x, y + 300);
     fill(150);

@@ -23,6 +23,9 @@
 //                highlight is about twice as wide; Blinn needs about 4n to match Phong's n)
 //   g / p / f    GOURAUD_SHADING / PHONG_SHADING (default) / FLAT_SHADING
 //
+// On screen: the model and its formula, the shading method and the detail at the top, each
+// sphere's exponent n under it.
+//
 // What to look for
 //   The highlight shrinks and sharpens from left to right while the red body stays the same.
 //   Press 'b': the same exponents give broader highlights under Blinn's model. Press 'g': on the
@@ -34,7 +37,7 @@ float n = 5;                    // shininess of the leftmost sphere; the others 
 int model = PHONG_SPECULAR;     // or BLINN_SPECULAR ('b')
 int method = PHONG_SHADING;     // 'g', 'p', 'f'
 
-const char* modelName(int m) { return m == PHONG_SPECULAR ? "PHONG_SPECULAR (R.V)^n" : "BLINN_SPECULAR (N.H)^n"; }
+const char* modelName(int m) { return m == PHONG_SPECULAR ? "PHONG_SPECULAR (R·V)^n" : "BLINN_SPECULAR (N·H)^n"; }
 const char* methodName(int m) {
     return m == FLAT_SHADING ? "FLAT_SHADING" : m == GOURAUD_SHADING ? "GOURAUD_SHADING" : "PHONG_SHADING";
 }
@@ -47,7 +50,7 @@ void report() {
 }
 
 void setup() {
-    size(640, 240, P3D);
+    size(640, 250, P3D);
     noStroke();
     report();
 }
@@ -71,6 +74,26 @@ void longLens() {
     perspective(2 * atan(tan(PI / 6) / 4), float(width) / height, eyeZ / 10, eyeZ * 10);
 }
 
+// The labels, in window pixels (the long lens maps the plane z = 0 as the default camera does).
+void labels() {
+    char buf[160];
+    noLights();
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, TOP);
+    std::snprintf(buf, sizeof buf, "%s   %s   sphereDetail(40)", modelName(model), methodName(method));
+    text(buf, width / 2, 10);
+    textAlign(CENTER, BASELINE);
+    for (int i = 0; i < 4; i++) {
+        std::snprintf(buf, sizeof buf, "n = %g", n * pow(4.0f, float(i)));
+        text(buf, width * (i + 0.5f) / 4, 208);
+    }
+    fill(150);
+    textSize(12);
+    text("mouse: light   UP/DOWN: n x2 / /2   b: Phong/Blinn   g p f: Gouraud / Phong / flat shading",
+         width / 2, height - 8);
+}
+
 void draw() {
     background(32);
     longLens();
@@ -90,4 +113,5 @@ void draw() {
         sphere(65);
         popMatrix();
     }
+    labels();
 }

@@ -23,6 +23,9 @@
 //   RIGHT / LEFT   shininess n x1.5 / /1.5 (left sphere)
 //   a              matches the exponent to the roughness: n = 2 / m^2
 //
+// On screen: each sphere's model, formula and parameter (n or m), the shading method and the
+// detail.
+//
 // What to look for
 //   With n = 2/m^2 the left and middle highlights are almost the same: the power law is
 //   Blinn's cheap stand-in for the Gaussian. The Trowbridge-Reitz highlight has a smaller
@@ -43,7 +46,7 @@ void report() {
 }
 
 void setup() {
-    size(600, 240, P3D);
+    size(600, 310, P3D);
     noStroke();
     report();
 }
@@ -64,6 +67,34 @@ void longLens() {
     float eyeZ = 4 * (height / 2.0f) / tan(PI / 6);
     camera(width / 2.0f, height / 2.0f, eyeZ, width / 2.0f, height / 2.0f, 0, 0, 1, 0);
     perspective(2 * atan(tan(PI / 6) / 4), float(width) / height, eyeZ / 10, eyeZ * 10);
+}
+
+// The labels, in window pixels (the long lens maps the plane z = 0 as the default camera does).
+void labels() {
+    const char* names[3] = {"BLINN_SPECULAR", "BLINN_GAUSSIAN", "BLINN_TROWBRIDGE_REITZ"};
+    const char* formulas[3] = {"cos^n ξ = (N·H)^n", "exp(-(ξ/m)²)", "(m² / (cos²ξ (m² - 1) + 1))²"};
+    char buf[160];
+    noLights();
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, TOP);
+    text("Blinn's facet distributions of ξ = angle(N, H)   PHONG_SHADING   sphereDetail(40)", width / 2, 10);
+    textAlign(CENTER, BASELINE);
+    for (int i = 0; i < 3; i++) {
+        float x = width * (i + 0.5f) / 3;
+        if (i == 0) std::snprintf(buf, sizeof buf, "n = %.1f", n);
+        else std::snprintf(buf, sizeof buf, "m = %.3f", m);
+        textSize(13);
+        fill(230);
+        text(names[i], x, 250);
+        text(buf, x, 266);
+        textSize(12);
+        fill(180);
+        text(formulas[i], x, 282);
+    }
+    fill(150);
+    textSize(12);
+    text("mouse: light   UP/DOWN: m   RIGHT/LEFT: n   a: n = 2/m²", width / 2, height - 8);
 }
 
 void draw() {
@@ -87,4 +118,5 @@ void draw() {
         sphere(80);
         popMatrix();
     }
+    labels();
 }

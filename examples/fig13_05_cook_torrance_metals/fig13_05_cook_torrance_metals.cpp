@@ -21,6 +21,10 @@
 //   mouse        moves the directional light (as ambient.pde)
 //   UP / DOWN    roughness m x1.25 / /1.25 (all five spheres)
 //
+// On screen: the model, the shading method, the roughness m and the detail at the top; under
+// each sphere the metal and its head-on Fresnel reflectance F0 per channel (R, G, B), computed
+// here from the same (n, k) that metal() uses (runtime/shading/metals.h, brdf.h).
+//
 // What to look for
 //   Iron is greyish and darker (it reflects only about half the light), aluminium and silver
 //   are bright and neutral, gold is yellow and copper orange-pink: the same model and the
@@ -28,6 +32,9 @@
 //   0.92 for Al, (0.94, 0.85, 0.39) for Au, 0.96 for Ag and (0.94, 0.63, 0.55) for Cu (R, G, B).
 //   DOWN (smoother): the highlight gets smaller and brighter, since D keeps the same total.
 #include <cstdio>
+
+#include "../../runtime/shading/brdf.h"
+#include "../../runtime/shading/metals.h"
 #include "processing.h"
 
 float m = 0.3f;  // Beckmann roughness
@@ -41,7 +48,7 @@ void report() {
 }
 
 void setup() {
-    size(720, 220, P3D);
+    size(720, 260, P3D);
     noStroke();
     report();
 }
@@ -59,6 +66,33 @@ void longLens() {
     float eyeZ = 4 * (height / 2.0f) / tan(PI / 6);
     camera(width / 2.0f, height / 2.0f, eyeZ, width / 2.0f, height / 2.0f, 0, 0, 1, 0);
     perspective(2 * atan(tan(PI / 6) / 4), float(width) / height, eyeZ / 10, eyeZ * 10);
+}
+
+// The labels, in window pixels (the long lens maps the plane z = 0 as the default camera does).
+void labels() {
+    char buf[160];
+    noLights();
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, TOP);
+    std::snprintf(buf, sizeof buf, "COOK_TORRANCE   PHONG_SHADING   roughness m = %.3f   sphereDetail(48)", m);
+    text(buf, width / 2, 10);
+    textAlign(CENTER, BASELINE);
+    for (int i = 0; i < 5; i++) {
+        const p3d::brdf::MetalPreset& metal = p3d::brdf::kMetals[i];
+        float x = width * (i + 0.5f) / 5;
+        textSize(14);
+        fill(230);
+        text(std::string(metal.symbol) + "  " + metal.name, x, 214);
+        double f0[3];
+        for (int c = 0; c < 3; c++) f0[c] = p3d::brdf::fresnelConductor(1.0, metal.n[c], metal.k[c]);
+        std::snprintf(buf, sizeof buf, "F0 = %.2f %.2f %.2f", f0[0], f0[1], f0[2]);
+        textSize(12);
+        fill(180);
+        text(buf, x, 230);
+    }
+    fill(150);
+    text("mouse: light   UP/DOWN: roughness m", width / 2, height - 8);
 }
 
 void draw() {
@@ -81,4 +115,5 @@ void draw() {
         sphere(62);
         popMatrix();
     }
+    labels();
 }

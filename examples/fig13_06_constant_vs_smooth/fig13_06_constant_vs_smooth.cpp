@@ -21,6 +21,8 @@
 //   mouse        moves the directional light (as ambient.pde)
 //   UP / DOWN    sphereDetail +1 / -1 (3..60): the number of segments around the sphere
 //
+// On screen: each sphere's shading method at the top; the detail and the material under them.
+//
 // What to look for
 //   Left: bright and dark stripes along each polygon border, strongest where the brightness
 //   changes fastest (towards the shadow). Right: the same 12 x 12 polygons look round, except
@@ -37,7 +39,7 @@ void report() {
 }
 
 void setup() {
-    size(600, 300, P3D);
+    size(600, 350, P3D);
     noStroke();
     report();
 }
@@ -55,6 +57,27 @@ void longLens() {
     float eyeZ = 4 * (height / 2.0f) / tan(PI / 6);
     camera(width / 2.0f, height / 2.0f, eyeZ, width / 2.0f, height / 2.0f, 0, 0, 1, 0);
     perspective(2 * atan(tan(PI / 6) / 4), float(width) / height, eyeZ / 10, eyeZ * 10);
+}
+
+// The labels, in window pixels (the long lens maps the plane z = 0 as the default camera does).
+void labels() {
+    noLights();
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, TOP);
+    text("(a) FLAT_SHADING", width / 4, 8);
+    text("(b) GOURAUD_SHADING", 3 * width / 4, 8);
+    fill(180);
+    textSize(12);
+    text("constant: one colour per polygon", width / 4, 26);
+    text("smooth: vertex colours blended", 3 * width / 4, 26);
+    fill(230);
+    textSize(14);
+    textAlign(CENTER, BASELINE);
+    text("sphereDetail(" + std::to_string(detail) + ")   diffuse only (no highlight)", width / 2, height - 26);
+    fill(150);
+    textSize(12);
+    text("mouse: light   UP/DOWN: sphereDetail +1 / -1", width / 2, height - 8);
 }
 
 void draw() {
@@ -75,4 +98,5 @@ void draw() {
         sphere(120);
         popMatrix();
     }
+    labels();
 }

@@ -24,19 +24,26 @@
 // Controls
 //   mouse          the scanline y_s (mouseY) and the point P on it (mouseX), on either quad
 //   UP / DOWN      shininess n x2 / /2
-//   LEFT / RIGHT   turn the light about the vertical axis
+//   LEFT / RIGHT   turn the light left / right (about the vertical axis), 5 degrees a press
+//   u / d          turn the light up / down (about the horizontal axis), 5 degrees a press
 //
 // What to look for
 //   At the centre of the quad Phong shading shows a highlight of almost 255; Gouraud's I_P
-//   there is the mean of the corners, far lower. Turn the light until the highlight reaches a
-//   corner: now Gouraud shows it too, but smeared over the whole quad.
+//   there is the mean of the corners, far lower. The corner normals are tilted 37.9 degrees
+//   from the view direction, so the highlight (where the normal is the half vector H) reaches
+//   corner A only when H is tilted that far, i.e. the light about 76 degrees from the view
+//   direction, up and to the left: press LEFT 14 times and u 7 times (70 degrees left, 46 up).
+//   Now Gouraud shows the highlight too (I_A is about 250), but smeared over the whole quad,
+//   while Phong shading keeps it in the corner.
 #include <cstdio>
 #include <string>
 
 #include "processing.h"
 
 float n = 32;            // shininess
-float lightAngle = 0;    // the light's turn about the vertical axis (radians)
+// The light's direction: turned lightYaw to the right about the vertical axis and lightPitch
+// up about the horizontal one (degrees). The start is the direction (0, -0.2, 1).
+float lightYaw = 0, lightPitch = degrees(atan(0.2f));
 const float ka = 0.10f, kd = 0.45f, ks = 0.55f;
 
 // The quad, relative to its centre: A top left, B bottom left, C bottom right, D top right.
@@ -53,9 +60,8 @@ void setNormal(float* nrm, float x, float y, float z) {
 float L[3];  // toward the light, unit; set once a frame by aimLight()
 
 void aimLight() {
-    L[0] = sin(lightAngle) * 0.35f; L[1] = -0.2f; L[2] = 1;
-    float len = sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
-    for (int i = 0; i < 3; i++) L[i] /= len;
+    float yaw = radians(lightYaw), pitch = radians(lightPitch);
+    L[0] = sin(yaw) * cos(pitch); L[1] = -sin(pitch); L[2] = cos(yaw) * cos(pitch);  // y is down
 }
 
 // The chapter's intensity for a normal, with the light L and the viewer V = (0, 0, 1).
@@ -100,8 +106,10 @@ void setup() {
 void keyPressed() {
     if (key == CODED && keyCode == UP) n = min(n * 2, 1024.0f);
     if (key == CODED && keyCode == DOWN) n = max(n / 2, 1.0f);
-    if (key == CODED && keyCode == LEFT) lightAngle -= 0.1f;
-    if (key == CODED && keyCode == RIGHT) lightAngle += 0.1f;
+    if (key == CODED && keyCode == LEFT) lightYaw = max(lightYaw - 5, -85.0f);
+    if (key == CODED && keyCode == RIGHT) lightYaw = min(lightYaw + 5, 85.0f);
+    if (key == 'u') lightPitch = min(lightPitch + 5, 85.0f);
+    if (key == 'd') lightPitch = max(lightPitch - 5, -85.0f);
 }
 
 // The Phong-shaded intensity at a point of the quad: interpolate the normals down the edges
@@ -224,6 +232,8 @@ void draw() {
     textAlign(LEFT, BOTTOM);
     textSize(13);
     fill(180);
-    text(fmt("mouse: scanline and P    UP/DOWN: shininess n = %.0f    LEFT/RIGHT: turn the light", n),
+    text(fmt("mouse: scanline and P    UP/DOWN: shininess n = %.0f", n) +
+         fmt("    LEFT/RIGHT, u/d: turn the light (now %.0f°", abs(lightYaw)) + (lightYaw < 0 ? " left, " : " right, ") +
+         fmt("%.0f°", abs(lightPitch)) + (lightPitch < 0 ? " down)" : " up)"),
          12, height - 8);
 }

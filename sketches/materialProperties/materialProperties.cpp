@@ -113,13 +113,19 @@ void valueLine(int i, char p, const std::string& s, float x, float y){
 
 void draw(){
     background(32);
+    // fill() and ambient() are both called for every sphere, every frame: once a sketch has
+    // called ambient(), fill() no longer sets the ambient colour (as in Processing), so
+    // editing fill here leaves ambient as it was (docs/material-properties.md).
     if(isLightSpecular) lightSpecular(255, 255, 255);  // before the light: P3D's specular is 0 otherwise
     directionalLight(255, 255, 255, 1, 0.5, -0.5);
     ambientLight(64, 64, 64);
     for(int i = 0; i < 3; i++){
         Material& m = materials[i];
         pushMatrix();
-        translate(width / 2 + (i - 1) * 210, 180, 0);  // close to the middle: little perspective stretch
+        // Processing's default camera, as in the chapter's sketches: the outer spheres, 210
+        // pixels off the view axis, come out about 11 % wider than tall (perspective stretch;
+        // the figure examples avoid it with a long lens).
+        translate(width / 2 + (i - 1) * 210, 180, 0);
         fill(m.fill[0], m.fill[1], m.fill[2]);
         ambient(m.ambient[0], m.ambient[1], m.ambient[2]);
         specular(m.specular[0], m.specular[1], m.specular[2]);
