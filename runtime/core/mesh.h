@@ -3,7 +3,7 @@
 // Positions are for a unit shape (radius 1, or a 1x1x1 box); the draw call scales them.
 // Vertex order and triangle index order follow PGraphicsOpenGL.InGeometry.addSphere/addBox,
 // because the order decides gl_FrontFacing and so which side of the two-sided lighting a
-// pixel gets (see shared/spec/processing-p3d.md §5).
+// pixel gets (Processing 4's InGeometry, processing/processing4).
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -2,7 +2,7 @@
 //
 // Pure CPU state with no GL, so tests can drive the Processing API against it directly.
 // The rules (which calls reset what, when values are captured) are Processing 4's, from
-// PGraphicsOpenGL: see shared/spec/processing-p3d.md §1-§3, §6 and §8.
+// PGraphicsOpenGL (processing/processing4, core/src/processing/opengl).
 #pragma once
 #include <array>
 #include <vector>

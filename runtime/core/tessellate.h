@@ -3,7 +3,7 @@
 // Pure CPU and GL-free, so the unit tests check it directly. Index orders follow
 // PGraphicsOpenGL's Tessellator and InGeometry (tessellateTriangleStrip, calcQuadsNormals, ...)
 // because the order decides the winding, and the winding decides which side of the two-sided
-// lighting a pixel gets (front = clockwise on the y-down screen, spec §1).
+// lighting a pixel gets (front = clockwise on the y-down screen, as in P3D).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,7 @@
 // brdf.h - the chapter's specular reflection models (section 13.2), header-only, for float
 // and double. The GLSL renderer (runtime/render/shaders/shading_models.glsl) mirrors these
-// names. The numbers and the corrections come from the shading-math spec (spec/shading-math.md).
+// names. The corrections to the chapter's formulas are explained in docs/shading/*.md, with their
+// sources (Blinn 1977, Cook and Torrance 1982, pbrt-v4).
 //
 // Conventions shared by every function:
 //  * No input makes NaN or Inf: NaN, +-Inf, negative, denormal and huge arguments all give
@@ -108,7 +109,7 @@ template <typename T> T fresnelDielectric(T cosTheta, T n) {
   return detail::clampT(rs * rs * (T(1) + b * b) / T(2), T(0), T(1));
 }
 
-// Conductor (metal) with complex index eta = n + ik (spec 1.2): the same formula in complex
+// Conductor (metal) with complex index eta = n + ik: the same formula in complex
 // numbers (as pbrt-v4 FrComplex), w = eta cos t2 = sqrt(eta^2 - sin^2 t1) (principal root,
 // Re w >= 0 and Im w >= 0):
 //   Rs = |c - w|^2/|c + w|^2 = |eta^2 - 1|^2/|c + w|^4,

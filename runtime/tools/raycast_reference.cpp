@@ -1,5 +1,5 @@
-// raycast_reference.cpp - see raycast_reference.h. Section numbers refer to
-// shared/spec/processing-p3d.md (camera: section 4, lighting: sections 1-2).
+// raycast_reference.cpp - see raycast_reference.h. The camera and the lighting are Processing 4's
+// P3D (PGraphicsOpenGL and its LightVert.glsl, processing/processing4).
 #include "raycast_reference.h"
 
 #include <algorithm>

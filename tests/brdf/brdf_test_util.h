@@ -29,7 +29,7 @@ using Vec3 = glm::vec<3, T>;
 
 // Tolerance for comparing with a reference value given to 9 significant digits (spec) or
 // derived exactly: 1e-8 relative in double (a 9-digit value is within 5e-9 of the truth),
-// 1e-5 in float (the spec's float tolerance), plus the input rounding amplified by the
+// 1e-5 in float (the reference values' float tolerance), plus the input rounding amplified by the
 // relative condition number `cond` of the function at that input (|x f'(x) / f(x)|).
 template <typename T>
 double relTol(double cond = 0) {

@@ -114,8 +114,8 @@ TYPED_TEST(BrdfProperties, FresnelDielectricRangeAndReciprocity) {
 
 TYPED_TEST(BrdfProperties, FresnelDielectricMonotone) {
   using T = TypeParam;
-  // Non-increasing in c on [0, 1] for 2 - sqrt3 <= n <= 2 + sqrt3 = 3.7320508 (spec 1.1 gives
-  // the upper bound; below 1 the bound is its reciprocal, the same interface seen from inside:
+  // Non-increasing in c on [0, 1] for 2 - sqrt3 <= n <= 2 + sqrt3 = 3.7320508 (the upper bound
+  // computed beforehand; below 1 the bound is its reciprocal, the same interface seen from inside:
   // n = 0.234 rises from 0.3772 at c = 0.9776 to F0 = 0.385), with the TIR plateau for n < 1.
   // 1000 indices x 1000 sorted cosines.
   Gen<T> g(2);
@@ -194,7 +194,7 @@ TYPED_TEST(BrdfProperties, BeckmannRangeAndRatio) {
 
 TYPED_TEST(BrdfProperties, BeckmannMonotone) {
   using T = TypeParam;
-  // Decreasing in xi (increasing in c = cos xi) iff m <= 1/sqrt2 (spec 3.1); and for m = 1 not:
+  // Decreasing in xi (increasing in c = cos xi) iff m <= 1/sqrt2; and for m = 1 not:
   // D(cos 45 deg) > D(1).
   Gen<T> g(5);
   Failures f;

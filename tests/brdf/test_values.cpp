@@ -1,5 +1,5 @@
-// Values and limits of runtime/shading/brdf.h, in float and double: the reference values of
-// /work/shared/spec/shading-math.md (sections 1, 3, 4, 7), values derived by hand (the
+// Values and limits of runtime/shading/brdf.h, in float and double: reference values computed
+// in 40-digit arithmetic for this project, values derived by hand (the
 // derivation is written beside each), and the ill-posed and degenerate inputs.
 #include <array>
 #include <cmath>
@@ -54,7 +54,7 @@ TYPED_TEST(BrdfValues, FresnelDielectricSpecTable) {
     EXPECT_REL(T, fresnelDielectric(T(c[i]), T(1) / T(1.5)), fin[i], cond);
     EXPECT_REL(T, fresnelDielectric(T(-c[i]), T(1.5)), fin[i], cond);
   }
-  // The three forms agree (spec 1.1): n = 1.5 at 10, 45, 60, 75, 85, 89.9 degrees.
+  // The three forms agree: n = 1.5 at 10, 45, 60, 75, 85, 89.9 degrees.
   const double deg[6] = {10, 45, 60, 75, 85, 89.9};
   const double fa[6] = {0.040015485, 0.050239911, 0.0891867128,
                         0.253060563, 0.612799645, 0.989911877};
@@ -65,7 +65,7 @@ TYPED_TEST(BrdfValues, FresnelDielectricSpecTable) {
 
 TYPED_TEST(BrdfValues, FresnelDielectricNormalIncidenceAndGrazing) {
   using T = TypeParam;
-  // F0 = ((n-1)/(n+1))^2 (spec 1.1): catches the textbook's "-" (which gives 0 here).
+  // F0 = ((n-1)/(n+1))^2: catches the textbook's "-" (which gives 0 here).
   EXPECT_REL(T, fresnelDielectric(T(1), T(1.333)), 0.0203731878, 0);
   EXPECT_REL(T, fresnelDielectric(T(1), T(1.5)), 0.04, 0);
   EXPECT_REL(T, fresnelDielectric(T(1), T(2)), 1.0 / 9, 0);
@@ -73,14 +73,14 @@ TYPED_TEST(BrdfValues, FresnelDielectricNormalIncidenceAndGrazing) {
   // Hand: n = 4 gives F0 = (3/5)^2 = 0.36, and from inside at normal incidence the same F0.
   EXPECT_REL(T, fresnelDielectric(T(1), T(4)), 0.36, 0);
   EXPECT_REL(T, fresnelDielectric(T(-1), T(1.5)), 0.04, 0);
-  // Grazing: exactly 1 (spec 7 #5), for every n; 1e-4 from grazing: 0.999418816.
+  // Grazing: exactly 1, for every n; 1e-4 from grazing: 0.999418816.
   EXPECT_EQ(fresnelDielectric(T(0), T(1.5)), T(1));
   EXPECT_EQ(fresnelDielectric(-T(0), T(1.5)), T(1));
   EXPECT_EQ(fresnelDielectric(T(0), T(1.0001)), T(1));
   EXPECT_EQ(fresnelDielectric(T(0), T(0.5)), T(1));
   EXPECT_REL(T, fresnelDielectric(T(1e-4), T(1.5)), 0.999418816, 0);
   EXPECT_GT(fresnelDielectric(kDen<T>, T(1.5)), T(0.99999));
-  // Slope at grazing dF/dc|0 = -5.81377674 for n = 1.5 (spec 1.1): steep, so c's rounding
+  // Slope at grazing dF/dc|0 = -5.81377674 for n = 1.5: steep, so c's rounding
   // matters there. Hand check of the number: F = rs^2 (1 + b^2)/2 with rs = (c-g)/(c+g),
   // b = (cg - s^2)/(cg + s^2) and g -> g0 = sqrt(n^2 - 1) (dg/dc = c/g = 0 at c = 0): to first
   // order rs^2 = 1 - 4c/g0 and b^2 = 1 - 4c g0, so F = 1 - 4c/g0 - 2c g0 and
@@ -215,9 +215,8 @@ TYPED_TEST(BrdfValues, FresnelConductorNormalIncidence) {
     }
   EXPECT_REL(T, fresnelConductor(T(1), T(1), T(1)), 0.2, 0);
   EXPECT_REL(T, fresnelConductor(T(1), T(1), T(6)), 0.9, 0);
-  // Spec 7 #12: Au@550 (0.350409, 2.71406) -> 0.84747828. The spec's F0 column was computed
-  // from unrounded n, k: with the printed 6-digit n, k the exact F0 is 0.847477936, so the
-  // spec's value holds to 1e-6 only (see the report).
+  // Au@550 (0.350409, 2.71406) -> 0.84747828, a value computed beforehand from unrounded n, k:
+  // with the printed 6-digit n, k the exact F0 is 0.847477936, so that value holds to 1e-6 only.
   EXPECT_NEAR(fresnelConductor(T(1), T(0.350409), T(2.71406)), 0.84747828, 1e-6);
   EXPECT_REL(T, fresnelConductor(T(1), T(0.350409), T(2.71406)), 0.8474779360138357, 0);
 }
@@ -330,7 +329,7 @@ TYPED_TEST(BrdfValues, BeckmannHandDerived) {
     EXPECT_REL(T, beckmannNormalized(T(1), m), 1 / (M_PI * double(m) * double(m)), 0);
   }
   // m = 1 at 45 deg: tan^2 = 1, cos^4 = 1/4: D_pi = e^-1/(pi/4) = 4/(pi e) = 0.468398652,
-  // above D_pi(1) = 1/pi: for m > 1/sqrt2 the peak is off the normal (spec 3.1).
+  // above D_pi(1) = 1/pi: for m > 1/sqrt2 the peak is off the normal.
   double c45 = std::sqrt(0.5);
   EXPECT_REL(T, beckmannNormalized(T(c45), T(1)), 4 / (M_PI * M_E), relCond<2>(dpiD, {c45, 1}));
   EXPECT_GT(beckmannNormalized(T(c45), T(1)), beckmannNormalized(T(1), T(1)));
@@ -672,7 +671,7 @@ TEST(BrdfMetals, PresetsAndLookup) {
   EXPECT_EQ(findMetal("Xx"), nullptr);
   EXPECT_EQ(findMetal(""), nullptr);
   EXPECT_EQ(findMetal("F"), nullptr);
-  // F0 per channel against the spec's column (to 2e-6: that column was computed from
+  // F0 per channel against values computed beforehand (to 2e-6: they were computed from
   // unrounded n, k; e.g. Cu at 550 nm: 0.634137886 printed, 0.634136986 from the 6-digit n, k).
   const char* sym[5] = {"Fe", "Al", "Au", "Ag", "Cu"};
   const double f0[5][3] = {{0.531226777, 0.51235941, 0.495828546},

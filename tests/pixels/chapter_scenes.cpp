@@ -1,4 +1,4 @@
-// chapter_scenes.cpp - see chapter_scenes.h. The sketches are in /work/main/sketches/*.cpp;
+// chapter_scenes.cpp - see chapter_scenes.h. The sketches are in sketches/*.cpp;
 // each builder quotes the draw() it re-expresses.
 #include "chapter_scenes.h"
 
@@ -22,7 +22,7 @@ SketchRun at(const std::string& sketch, int x, int y, int frames, Keys keys) {
 // map(mouseY,0,h,1,-1), -1); if(isAmbientLight) ambientLight(128,128,0);
 // if(isAmbient) ambient(0,128,0); else fill(128); translate(w/2,h/2,0); sphere(100);
 // Key 'l' falls through into 'a' (the textbook's missing break). fill starts at 255, and the
-// ambient colour follows fill until ambient() has been called once (spec 8.1).
+// ambient colour follows fill until ambient() has been called once (as in P3D).
 Scene ambientScene(const SketchRun& r, bool ambientFollowsFillForever) {
   Scene s;
   bool isAmbientLight = true, isAmbient = true, setAmbient = false;

@@ -24,7 +24,7 @@ struct SketchRun {
 
 SketchRun at(const std::string& sketch, int x, int y, int frames = 1, Keys keys = {});
 
-// `ambientFollowsFillForever` = a deliberately wrong model of spec 8.1 (must-fail test).
+// `ambientFollowsFillForever` = a deliberately wrong model of P3D's ambient-follows-fill rule (must-fail test).
 p3dref::Scene ambientScene(const SketchRun& r, bool ambientFollowsFillForever = false);
 p3dref::Scene specularScene(const SketchRun& r);
 p3dref::Scene shininessScene(const SketchRun& r);

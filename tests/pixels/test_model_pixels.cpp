@@ -112,7 +112,7 @@ Scene sceneFor(const Config& c) {
   d.lights = {p3dref::ambientLight(s, 40, 40, 40),
               p3dref::directionalLight(s, 180, 180, 180, dir, {255, 255, 255})};
   p3dref::Material& m = d.material;
-  m.fill = m.ambient = p3dref::rgb8(170, 120, 80);  // ambient follows fill (spec 8.1)
+  m.fill = m.ambient = p3dref::rgb8(170, 120, 80);  // ambient follows fill (P3D)
   m.specular = p3dref::gray8(255);
   m.shininess = c.soft ? 2 : 20;
   m.roughness = double(0.3f);

@@ -184,7 +184,7 @@ std::vector<Case> cases() {
       // specular: sphereDetail(int(map(mouseX, 0, 400, 3, 200))).
       {"specular_detail_3", at("specular", 0, 150)},
       {"specular_detail_4", at("specular", 3, 150)},    // int(4.48)
-      {"specular_detail_25", at("specular", 45, 150)},  // int(25.16); rings 15, 20 drift (spec 5)
+      {"specular_detail_25", at("specular", 45, 150)},  // int(25.16); rings 15, 20 drift (P3D's 0.5-degree table)
       {"specular_detail_52", at("specular", 100, 150)},
       {"specular_detail_101", at("specular", 200, 150)},
       {"specular_detail_200", at("specular", 400, 150)},
@@ -286,7 +286,7 @@ TEST(SketchPixelsMustFail, AmbientNotFollowingFill) {
   expectWrongReferenceFails(r, wrong, {}, "wrong_ambient_fill");
 }
 
-// Once ambient() has been called, fill() no longer sets the ambient colour (spec 8.1): a
+// Once ambient() has been called, fill() no longer sets the ambient colour (P3D): a
 // reference that lets it follow fill again after 'a' in frame 2 is wrong in red.
 TEST(SketchPixelsMustFail, AmbientFlagNotPermanent) {
   const SketchRun r = at("ambient", 300, 100, 2, {{2, "a"}});
@@ -311,7 +311,7 @@ TEST(SketchPixelsMustFail, EmissiveRoundedInsteadOfTruncated) {
   EXPECT_GT(st.meanErr, 10 * kSingleSample.meanErr);
 }
 
-// ---- the reference's own mesh against the numbers stated in spec section 5 -----------------
+// ---- the reference's own mesh against the counts of Processing's sphere ----------------------
 TEST(ReferenceMesh, CountsAndOutwardWinding) {
   const p3dref::SphereMesh m = p3dref::buildSphere(1, 30, 30);
   EXPECT_EQ(m.positions.size(), 959u);

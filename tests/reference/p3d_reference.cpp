@@ -1,5 +1,4 @@
-// p3d_reference.cpp - see p3d_reference.h. Section numbers refer to
-// /work/shared/spec/processing-p3d.md.
+// p3d_reference.cpp - see p3d_reference.h.
 #include "p3d_reference.h"
 
 #include <algorithm>
@@ -117,7 +116,7 @@ struct ScreenVertex {
 }  // namespace
 
 // ---- the specular term of one light --------------------------------------------------------
-// PROCESSING_SPECULAR is Processing's own (spec section 2); the chapter's models follow
+// PROCESSING_SPECULAR is Processing's own (LightVert.glsl); the chapter's models follow
 // processing.h: masked where N.L <= 0, V = -P/|P|, H = brdf::halfVector(L, V) (no highlight
 // when L = -V), every formula a p3d::brdf call in double.
 Vec3 specularTerm(Vec3 L, Vec3 P, Vec3 N, const Material& m, const Variant& v) {

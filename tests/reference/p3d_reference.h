@@ -1,8 +1,8 @@
 // p3d_reference.h - an independent double-precision CPU reference for P3D sphere scenes.
 //
-// Written from /work/shared/spec/processing-p3d.md (sections 1-5) only; it shares no code with
+// Written from Processing 4's P3D rules (PGraphicsOpenGL, LightVert.glsl) only; it shares no code with
 // runtime/ except the header-only formulas of runtime/shading/brdf.h (see below). It builds
-// Processing's sphere mesh (spec section 5), places it with the default camera and projection
+// Processing's sphere mesh (InGeometry.addSphere), places it with the default camera and projection
 // (section 4), lights it in eye space (sections 1-2, two-sided; per vertex = Gouraud, P3D's
 // way, or per triangle or per pixel, see ShadingMethod) and rasterizes one sample per pixel at
 // the pixel centre with perspective-correct interpolation and a depth test.
@@ -33,7 +33,7 @@ using Vec3 = std::array<double, 3>;
 // PApplet.map in float: c + (d - c) * ((v - a) / (b - a)).
 float mapf(float v, float a, float b, float c, float d);
 // PGraphics.colorCalc for one channel in colorMode(RGB, 255): clamp to [0, 255], divide by 255,
-// then the material byte is (int)(255 * x), a truncation (spec section 2 "Quantization").
+// then the material byte is (int)(255 * x), a truncation (Processing's colorCalc).
 int colorByte(float v);
 
 // ---- scene description -------------------------------------------------------------------------

@@ -1,6 +1,6 @@
 // test_shape_pixels.cpp - beginShape()/line()/point() rendered headless (shape_scene.cpp, one
 // case per run, single-sampled) against values worked out by hand from P3D's rules
-// (shared/spec/processing-p3d.md §1-2): nothing here comes from the renderer under test.
+// (Processing 4's lighting, LightVert.glsl): nothing here comes from the renderer under test.
 //
 // Set P3D_PIXELS_KEEP=<dir> to keep every case's PNG and log there.
 #include <gtest/gtest.h>
@@ -75,7 +75,7 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The lit quad's colour by spec §1-2: ambient light 30 (ambient follows fill, so k_a = k_d),
+// The lit quad's colour by P3D's lighting: ambient light 30 (ambient follows fill, so k_a = k_d),
 // one white directional light d = (0.3, -0.4, -0.866), normal +z:
 // c = k_d * (30/255 + max(0, N . -d/|d|)), in 0..255.
 double litQuad(int kd) {
@@ -129,7 +129,7 @@ TEST(ShapePixels, LitQuadWithTheOneShaderForEveryTerm) {
 }
 
 TEST(ShapePixels, ConcavePolygonUnderLightsShowsItsFill) {
-  // lights(): k_a 0.5 + k_d 0.5 (N.L = 1 toward the camera) = k_d, with k_a = k_d (spec §3).
+  // lights(): k_a 0.5 + k_d 0.5 (N.L = 1 toward the camera) = k_d, with k_a = k_d (P3D's defaults).
   SceneRun r = run("lights_polygon");
   ASSERT_RAN(r);
   int filled = 0, bad = 0;

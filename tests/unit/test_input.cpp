@@ -1,4 +1,4 @@
-// Events files and Processing's input delivery rules (shared/spec/processing-p3d.md §7).
+// Events files and Processing's input delivery rules (PApplet's event queue).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 // Sphere and box meshes against the counts and orientation rules of Processing's addSphere
-// and addBox (shared/spec/processing-p3d.md §5).
+// and addBox (Processing 4's InGeometry).
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>

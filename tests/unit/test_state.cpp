@@ -1,4 +1,4 @@
-// State semantics of P3D (shared/spec/processing-p3d.md §1-§3, §6, §8), checked on the
+// State semantics of P3D (Processing 4's PGraphicsOpenGL), checked on the
 // recorded draw calls: no GL involved.
 #include <gtest/gtest.h>
 

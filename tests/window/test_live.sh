@@ -160,8 +160,8 @@ test_keys() {
   # = (0, 64, 0) while the light is on, black when 'l' turns it off. The brightest red is
   # the diffuse 255 * N.L = 255 with the default fill, 128 once 'a' has run fill(128) - and
   # it stays 128: fill persists across frames, and the isAmbient branch never resets it.
-  # ambient() ran in the first draw(), so fill(128) no longer sets ambient (the spec's
-  # surprise 8.1): 'a' leaves (130, 80) green. 'l' also toggles isAmbient (the original's
+  # ambient() ran in the first draw(), so fill(128) no longer sets ambient (P3D's
+  # rule): 'a' leaves (130, 80) green. 'l' also toggles isAmbient (the original's
   # missing break), so "a l a l" restores both flags but not the fill.
   live ambient
   point 399 299
