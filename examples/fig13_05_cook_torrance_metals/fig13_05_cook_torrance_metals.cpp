@@ -9,9 +9,9 @@
 //        xi = angle(N, H), m = roughness(): small m = a smooth, mirror-like metal.
 //     G  how much the V-shaped grooves between facets hide (mask) or shadow each other, 0..1.
 //     F  Fresnel's reflectance (eq. 13.4): how much light the material reflects, from its
-//        refractive index and the angle. A metal's index is complex, n + ik, and differs per
+//        refractive index and the angle. A metal's index is complex, eta + ik, and differs per
 //        wavelength, so F has a colour: gold reflects red and green but less blue.
-//   metal(GOLD) etc. sets measured (n, k) at 650/550/450 nm (R, G, B). The colour of a metal
+//   metal(GOLD) etc. sets measured (eta, k) at 650/550/450 nm (R, G, B). The colour of a metal
 //   is the colour of its highlight: metals have (almost) no diffuse reflection, so fill() is
 //   near black here and the highlight colour comes from F alone (specular and light are white).
 //
@@ -23,7 +23,7 @@
 //
 // On screen: the model, the shading method, the roughness m and the detail at the top; under
 // each sphere the metal and its head-on Fresnel reflectance F0 per channel (R, G, B), computed
-// here from the same (n, k) that metal() uses (runtime/shading/metals.h, brdf.h).
+// here from the same (eta, k) that metal() uses (runtime/shading/metals.h, brdf.h).
 //
 // What to look for
 //   Iron is greyish and darker (it reflects only about half the light), aluminium and silver
