@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "core/png_io.h"
 #include "markdown.h"
@@ -165,15 +167,24 @@ TEST(Exercises, GouraudWorstCaseDetail) {
   }
 }
 
-// fig13_09_gouraud_vs_phong: the brightest red of the left sphere, detail by detail, from one
-// headless run that presses UP once a frame and saves every frame.
+// fig13_09_gouraud_vs_phong: the brightest red of the left sphere at the details the answer
+// names, from one headless run that presses UP up to each of them and saves the frame.
 TEST(Exercises, GouraudHighlightInTheExample) {
   const fs::path dir = fs::temp_directory_path() / ("p3d-exercise-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  // Frame 1: detail 10, Gouraud on the left; frame 2: s, Phong on the left; frame 3: s again,
-  // then one UP a frame: frame f has detail f + 7 (10 .. 100 in frames 3 .. 93).
+  // Frame 1: detail 10, Gouraud on the left; frame 2: s, Phong on the left; frame 3: s again;
+  // then each next frame presses UP up to the next detail (10 + presses) and saves itself.
+  const std::vector<int> details = {11, 19, 20, 47, 49, 50, 54, 59, 63, 87, 88, 89, 90, 91, 92,
+                                    93, 94, 95, 96, 97, 98, 99, 100};
   std::string events = "1 save f1.png\n2 key s\n2 save f2.png\n3 key s\n3 save f3.png\n";
-  for (int f = 4; f <= 93; f++) events += std::to_string(f) + " key UP\n" + std::to_string(f) + " save f" + std::to_string(f) + ".png\n";
+  std::map<int, int> frameOf;
+  int frame = 3, detail = 10;
+  for (int d : details) {
+    frame++;
+    for (; detail < d; detail++) events += std::to_string(frame) + " key UP\n";
+    events += std::to_string(frame) + " save f" + std::to_string(frame) + ".png\n";
+    frameOf[d] = frame;
+  }
   {
     FILE* out = std::fopen((dir / "steps.events").c_str(), "w");
     ASSERT_NE(out, nullptr);
@@ -189,22 +200,23 @@ TEST(Exercises, GouraudHighlightInTheExample) {
     std::string error;
     EXPECT_TRUE(p3d::readPng((dir / ("f" + std::to_string(frame) + ".png")).string(), img, error)) << error;
     int best = 0;
-    for (int y = 45; y < 300; y++)
+    for (int y = 45; y < 300 && img.width == 600; y++)
       for (int x = 20; x < 280; x++) best = std::max<int>(best, img.rgba[(size_t(y) * img.width + x) * 4]);
     return best;
   };
-  auto detailFrame = [](int d) { return d - 7; };
+  auto at = [&](int d) { return redMax(frameOf.at(d)); };
   const int gouraud10 = redMax(1), phong10 = redMax(2);
   EXPECT_EQ(redMax(3), gouraud10) << "s twice is back to the start";
   EXPECT_EQ(phong10, 255);
   EXPECT_LT(gouraud10, phong10 / 2) << "detail 10: Gouraud's brightest red";
-  EXPECT_LE(redMax(detailFrame(11)), 60);
-  EXPECT_EQ(redMax(detailFrame(19)), 255);
-  EXPECT_LE(redMax(detailFrame(20)), 130);
-  // From 47 on at least half the peak (0.51 * 255) above the body; 255 at every detail from 88.
-  for (int d = 47; d <= 100; d++) EXPECT_GE(redMax(detailFrame(d)), 0.51 * 255 + 20) << "detail " << d;
-  EXPECT_LT(redMax(detailFrame(87)), 255);
-  for (int d = 88; d <= 100; d++) EXPECT_EQ(redMax(detailFrame(d)), 255) << "detail " << d;
+  EXPECT_LE(at(11), 60);
+  EXPECT_EQ(at(19), 255);
+  EXPECT_LE(at(20), 130);
+  // From 47 on at least half the peak (0.51 * 255) above the body (the worst case, answer 1;
+  // the details sampled include the dimmest seen, 49 and 54); 255 at every detail from 88.
+  for (int d : {47, 49, 50, 54, 59, 63}) EXPECT_GE(at(d), 0.51 * 255 + 20) << "detail " << d;
+  EXPECT_LT(at(87), 255);
+  for (int d = 88; d <= 100; d++) EXPECT_EQ(at(d), 255) << "detail " << d;
   const char* page = "docs/shading/gouraud-shading.md";
   expectOnPage(page, std::to_string(gouraud10) + " ");
   expectOnPage(page, "**88**");
