@@ -244,8 +244,11 @@ const std::set<std::string> kProcessingFunctions = {
     "textAlign", "textAscent", "textDescent", "textLeading", "textSize", "textWidth", "translate",
     "vertex"};
 
-// Pages other engineers own (their links are theirs to add).
-bool ownedElsewhere(const std::string& r) { return r == "docs/porting-guide.md" || r == "docs/architecture.md"; }
+// Pages other engineers own (their links are theirs to add): the porting guide (api, pde), the
+// architecture (gl), the failure guarantees (hard).
+bool ownedElsewhere(const std::string& r) {
+  return r == "docs/porting-guide.md" || r == "docs/architecture.md" || r == "docs/failures.md";
+}
 
 TEST(ProcessingReference, EveryFunctionAPageNamesLinksToItsPage) {
   // `name(...)`: a call of a Processing function (a bare `name` may be a sketch's name).
