@@ -8,14 +8,6 @@ namespace p3d {
 
 namespace {
 
-// (int) of a float in Java: NaN is 0, out-of-range values saturate (C++ would be undefined).
-int javaInt(float v) {
-  if (!(v == v)) return 0;
-  if (v >= 2147483647.0f) return std::numeric_limits<int>::max();
-  if (v <= -2147483648.0f) return std::numeric_limits<int>::min();
-  return int(v);
-}
-
 uint32_t pack(int a, int r, int g, int b) {
   return (uint32_t(a) << 24) | (uint32_t(r) << 16) | (uint32_t(g) << 8) | uint32_t(b);
 }
@@ -165,6 +157,13 @@ uint32_t hsbToRgb(float hue, float saturation, float brightness) {
     }
   }
   return 0xFF000000u | (uint32_t(r & 0xFF) << 16) | (uint32_t(g & 0xFF) << 8) | uint32_t(b & 0xFF);
+}
+
+int javaInt(float v) {
+  if (!(v == v)) return 0;
+  if (v >= 2147483647.0f) return std::numeric_limits<int>::max();
+  if (v <= -2147483648.0f) return std::numeric_limits<int>::min();
+  return int(v);
 }
 
 int javaRound(float x) {

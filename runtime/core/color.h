@@ -54,5 +54,8 @@ uint32_t lerpColor(uint32_t c1, uint32_t c2, float amt, int mode);
 
 // Java's Math.round(float): floor(x + 0.5) as an int (saturating; NaN gives 0).
 int javaRound(float x);
+// Java's (int) of a float: towards zero, NaN gives 0, out of range saturates (where C++'s
+// conversion would be undefined).
+int javaInt(float v);
 
 }  // namespace p3d

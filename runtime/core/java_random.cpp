@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-#include "shapes2d.h"
+#include "color.h"  // javaInt
+#include "mesh.h"
 
 namespace p3d {
 
@@ -57,17 +58,16 @@ float PerlinNoise::noise(float x, float y, float z) {
     perlin_.resize(kSize + 1);
     for (float& v : perlin_) v = random_.nextFloat();
   }
-  const float* cos = cosLUT();  // PGraphics's table (core/shapes2d.h), as PApplet.noise uses
-  const int twoPi = kSinCosLength, pi = kSinCosLength / 2;  // perlin_TWOPI, perlin_PI
-  // noise_fsc: 0.5 * (1 - cos(i * PI)) from the table (i in 0..1)
-  auto fsc = [&](float i) { return 0.5f * (1.0f - cos[int(i * float(pi)) % twoPi]); };
+  // noise_fsc: 0.5 * (1 - cos(i * PI)) from PGraphics's cosine table (core/mesh.h), i in 0..1;
+  // perlin_TWOPI = SINCOS_LENGTH, perlin_PI = half of it.
+  const int twoPi = kSinCosLength, pi = kSinCosLength / 2;
+  auto fsc = [&](float i) { return 0.5f * (1.0f - cosLUT(int(i * float(pi)) % twoPi)); };
 
   if (x < 0) x = -x;
   if (y < 0) y = -y;
   if (z < 0) z = -z;
   // Java's (int) saturates; its int arithmetic wraps, as uint32_t does (the table index is
   // masked to 0..4095, the same bits either way).
-  auto javaInt = [](float v) { return !(v == v) ? 0 : v >= 2147483647.0f ? 2147483647 : int(v); };
   const int x0 = javaInt(x), y0 = javaInt(y), z0 = javaInt(z);
   uint32_t xi = uint32_t(x0), yi = uint32_t(y0), zi = uint32_t(z0);
   float xf = x - float(x0), yf = y - float(y0), zf = z - float(z0);

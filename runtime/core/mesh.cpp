@@ -9,7 +9,6 @@
 namespace p3d {
 
 namespace {
-constexpr int kSinCosLength = 720;             // PGraphics.SINCOS_LENGTH
 constexpr float kSinCosPrecision = 0.5f;       // degrees per table entry
 constexpr float kPI = float(3.14159265358979323846);
 constexpr float kDegToRad = kPI / 180.0f;      // PConstants.DEG_TO_RAD (float)

@@ -24,7 +24,9 @@ struct Mesh {
   int triangleCount() const { return int(triangles.size() / 3); }
 };
 
-// Processing's 720-entry sine/cosine tables (0.5 degree steps, float32), PGraphics static init.
+// Processing's 720-entry sine/cosine tables (0.5 degree steps, float32), PGraphics static init:
+// sphere(), ellipse(), arc() and noise() read them.
+constexpr int kSinCosLength = 720;  // PGraphics.SINCOS_LENGTH
 float sinLUT(int i);
 float cosLUT(int i);
 

@@ -2,6 +2,8 @@
 // original step by step (the comments name it).
 #include "shapes2d.h"
 
+#include "color.h"  // javaInt
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,36 +15,7 @@ constexpr float kTwoPi = 6.28318530717958647692f;  // PConstants.TWO_PI (float)
 constexpr int kMinPointAccuracy = 20, kMaxPointAccuracy = 200;
 constexpr float kPointAccuracyFactor = 10.0f;
 
-struct Tables {
-  float sin[kSinCosLength], cos[kSinCosLength];
-  Tables() {
-    // PGraphics: sinLUT[i] = (float) Math.sin(i * DEG_TO_RAD * SINCOS_PRECISION), the product
-    // in float (DEG_TO_RAD = PI / 180.0f), the sine in double.
-    const float degToRad = 3.14159265358979323846f / 180.0f;
-    for (int i = 0; i < kSinCosLength; i++) {
-      const float a = float(i) * degToRad * 0.5f;
-      sin[i] = float(std::sin(double(a)));
-      cos[i] = float(std::cos(double(a)));
-    }
-  }
-};
-const Tables& tables() {
-  static const Tables t;
-  return t;
-}
-
-// (int) of a float as Java does it (NaN 0, saturating), for indices computed from angles.
-int javaInt(float v) {
-  if (!(v == v)) return 0;
-  if (v >= 2147483647.0f) return 2147483647;
-  if (v <= -2147483648.0f) return -2147483647 - 1;
-  return int(v);
-}
-
 }  // namespace
-
-const float* sinLUT() { return tables().sin; }
-const float* cosLUT() { return tables().cos; }
 
 int ellipseAccuracy(float ax, float ay, float bx, float by) {
   const float dx = bx - ax, dy = by - ay;
@@ -58,21 +31,19 @@ Primitive ellipsePrimitive(float x, float y, float w, float h, int accuracy, boo
   const float radiusH = w / 2, radiusV = h / 2;
   const float centerX = x + radiusH, centerY = y + radiusV;
   const float inc = float(kSinCosLength) / float(accuracy);
-  const float* cs = cosLUT();
-  const float* sn = sinLUT();
   if (fill) p.points.push_back({centerX, centerY, 0});
   uint32_t idx0 = 0, pidx = 0, idx = 0;
   float val = 0;
   for (int i = 0; i < accuracy; i++) {
     idx = uint32_t(p.points.size());
     const int k = int(val);
-    p.points.push_back({centerX + cs[k] * radiusH, centerY + sn[k] * radiusV, 0});
+    p.points.push_back({centerX + cosLUT(k) * radiusH, centerY + sinLUT(k) * radiusV, 0});
     val = std::fmod(val + inc, float(kSinCosLength));
     if (0 < i) p.edges.insert(p.edges.end(), {pidx, idx});
     else idx0 = idx;
     pidx = idx;
   }
-  p.points.push_back({centerX + cs[0] * radiusH, centerY + sn[0] * radiusV, 0});  // back to the start
+  p.points.push_back({centerX + cosLUT(0) * radiusH, centerY + sinLUT(0) * radiusV, 0});  // back to the start
   p.edges.insert(p.edges.end(), {idx, idx0});
   return p;
 }
@@ -99,8 +70,6 @@ Primitive arcPrimitive(float x, float y, float w, float h, float start, float st
   if (startLUT < 0) startLUT += kSinCosLength;
   stopLUT %= kSinCosLength;
   if (stopLUT < 0) stopLUT += kSinCosLength;
-  const float* cs = cosLUT();
-  const float* sn = sinLUT();
   auto add = [&](float px, float py) {
     p.points.push_back({px, py, 0});
     return uint32_t(p.points.size() - 1);
@@ -111,8 +80,8 @@ Primitive arcPrimitive(float x, float y, float w, float h, float start, float st
   uint32_t idx0;
   if (mode == kChord || mode == kOpen) {
     // the centre moves to the middle of the flat side, for arcs smaller than PI
-    const float relX = (cs[startLUT] + cs[stopLUT]) * 0.5f * hr;
-    const float relY = (sn[startLUT] + sn[stopLUT]) * 0.5f * vr;
+    const float relX = (cosLUT(startLUT) + cosLUT(stopLUT)) * 0.5f * hr;
+    const float relY = (sinLUT(startLUT) + sinLUT(stopLUT)) * 0.5f * vr;
     idx0 = add(centerX + relX, centerY + relY);
   } else {
     idx0 = add(centerX, centerY);
@@ -126,7 +95,7 @@ Primitive arcPrimitive(float x, float y, float w, float h, float start, float st
     int ii = startLUT + i;
     if (ii >= kSinCosLength) ii -= kSinCosLength;
     pidx = idx;
-    idx = add(centerX + cs[ii] * hr, centerY + sn[ii] * vr);
+    idx = add(centerX + cosLUT(ii) * hr, centerY + sinLUT(ii) * vr);
     if (mode == kChord || mode == kPie) {
       edge(pidx, idx);
     } else if (0 < i) {

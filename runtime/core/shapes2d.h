@@ -12,12 +12,9 @@
 
 #include <glm/glm.hpp>
 
-namespace p3d {
+#include "mesh.h"  // sinLUT, cosLUT
 
-// PGraphics's sine and cosine tables: 720 entries, 0.5 degree apart (SINCOS_PRECISION).
-constexpr int kSinCosLength = 720;
-const float* sinLUT();
-const float* cosLUT();
+namespace p3d {
 
 // A primitive as P3D builds it: its beginShape() kind (processing.h TRIANGLES, QUADS,
 // TRIANGLE_FAN or POLYGON), its points in order (z = 0) and the edges its outline strokes
