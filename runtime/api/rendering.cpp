@@ -1,8 +1,9 @@
 // rendering.cpp - hint() (Processing's "Rendering"), and what a 2D sketch is told once.
 //
 // The depth hints become per-draw flags (DrawCall::depthTest / depthWrite, contract C4), so
-// every renderer honours them the same way; like Processing's hints[] they persist across
-// frames. Hints that only tune Processing's own OpenGL pipeline change nothing here.
+// every renderer honours them the same way; ENABLE_DEPTH_SORT makes Context hold the shapes and
+// sort their triangles back to front (core/depth_sort.h). Like Processing's hints[] they persist
+// across frames. Hints that only tune Processing's own OpenGL pipeline change nothing here.
 #include <string>
 
 #include "../core/context.h"
@@ -20,11 +21,11 @@ void hint(int which) {
     case DISABLE_DEPTH_MASK: s.depthMask = false; return;
     case ENABLE_DEPTH_MASK: s.depthMask = true; return;
     case ENABLE_DEPTH_SORT:
-      p3d::warnOnce("hint:depthSort",
-                    "hint(ENABLE_DEPTH_SORT): not available here; shapes are drawn in order with the depth "
-                    "test, as without the hint (for see-through shapes, draw the far ones first)");
-      return;
     case DISABLE_DEPTH_SORT:
+      // PGraphicsOpenGL.hint: the shapes so far are drawn first (flushed), then the mode changes.
+      if (ctx().frameBegun) ctx().flushSorted();
+      s.depthSort = which == ENABLE_DEPTH_SORT;
+      return;
     case DISABLE_OPTIMIZED_STROKE: case ENABLE_OPTIMIZED_STROKE:
     case ENABLE_STROKE_PERSPECTIVE: case DISABLE_STROKE_PERSPECTIVE:
     case DISABLE_TEXTURE_MIPMAPS: case ENABLE_TEXTURE_MIPMAPS:

@@ -58,7 +58,7 @@ void submit(const p3d::Mesh& mesh, const glm::mat4& objectToEye, const glm::mat3
   dc.allTerms = !c.specialiseShaders;
   dc.depthTest = c.state.depthTest;
   dc.depthWrite = c.state.depthMask;
-  c.gfx().draw(dc);
+  c.draw(dc);
 }
 
 }  // namespace

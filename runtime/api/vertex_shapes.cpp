@@ -74,7 +74,7 @@ void submit(std::shared_ptr<p3d::ImmediateGeometry> g, bool filled, glm::vec4 ma
   dc.depthWrite = s.depthMask;
   dc.mesh = filled ? &g->fill : nullptr;
   dc.immediate = std::move(g);
-  c.gfx().draw(dc);
+  c.draw(dc);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "depth_sort.h"
 #include "message.h"
 #include "png_io.h"
 
@@ -30,14 +31,58 @@ void Context::openIfNeeded() {
 Renderer& Context::gfx() {
   openIfNeeded();
   if (!frameBegun) beginFrame();
+  flushSorted();
   writeModifiedPixels();  // set() before this drawing comes first
   pixelsLoaded = false;   // the drawing changes the picture
   return *renderer;
 }
 
+void Context::draw(const DrawCall& dc) {
+  if (!state.depthSort) {
+    gfx().draw(dc);
+    return;
+  }
+  openIfNeeded();
+  if (!frameBegun) beginFrame();
+  writeModifiedPixels();
+  pixelsLoaded = false;
+  // A draw whose uniforms differ (another material, lights, projection) closes the batch, as
+  // P3D flushes on such changes.
+  if (sortBatch && !sameUniforms(sortCall, dc)) flushSorted();
+  if (!sortBatch) {
+    sortBatch = std::make_shared<ImmediateGeometry>();
+    sortCall = dc;
+    sortCall.modelview = glm::mat4(1);
+    sortCall.normalMatrix = glm::mat3(1);
+    sortCall.cullBackFaces = false;  // the batch holds open shapes too
+    sortCall.strokeMesh = nullptr;
+    sortCall.material.fill = glm::vec4(0);
+    sortCall.material.ambient = glm::vec3(0);
+  }
+  if (dc.immediate) appendEyeSpace(*sortBatch, *dc.immediate, dc.material.hasFill && dc.mesh, dc.modelview, dc.normalMatrix);
+  else appendMeshEyeSpace(*sortBatch, dc);
+  // The largest fill and ambient: what the shader's light terms are chosen by (vertex_shapes.cpp).
+  sortCall.material.fill = glm::max(sortCall.material.fill, dc.material.hasFill ? dc.material.fill : glm::vec4(0));
+  sortCall.material.ambient = glm::max(sortCall.material.ambient, dc.material.hasFill ? dc.material.ambient : glm::vec3(0));
+}
+
+void Context::flushSorted() {
+  if (!sortBatch) return;
+  std::shared_ptr<ImmediateGeometry> g = std::move(sortBatch);
+  sortBatch.reset();
+  depthSortTriangles(g->fill, sortCall.projection);
+  DrawCall dc = sortCall;
+  dc.material.hasFill = !g->fill.triangles.empty();
+  dc.material.hasStroke = g->segmentCount() > 0 || g->pointCount() > 0;
+  dc.mesh = dc.material.hasFill ? &g->fill : nullptr;
+  dc.immediate = std::move(g);
+  if (dc.material.hasFill || dc.material.hasStroke) renderer->draw(dc);
+}
+
 void Context::loadPixels() {
   openIfNeeded();
   if (!frameBegun) beginFrame();
+  flushSorted();
   if (pixelsLoaded) return;
   Image img;
   const size_t n = size_t(state.width) * size_t(state.height);
@@ -86,6 +131,7 @@ void Context::beginFrame() {
 
 void Context::endFrame() {
   if (!frameBegun) beginFrame();  // a frame that drew nothing still exists
+  flushSorted();
   writeModifiedPixels();
   renderer->endFrame();
   frameBegun = false;
@@ -94,7 +140,7 @@ void Context::endFrame() {
 bool Context::save(const std::string& pattern, std::string& error) {
   Image img;
   openIfNeeded();  // reading back needs no frame in progress
-  if (frameBegun) writeModifiedPixels();
+  if (frameBegun) flushSorted(), writeModifiedPixels();
   const std::string path = insertFrame(pattern, ::frameCount);
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pfm") == 0) {  // floats (tests)
     FloatImage f;

@@ -50,14 +50,23 @@ class Context {
   std::vector<uint32_t> pixelBuffer;
   bool pixelsLoaded = false, pixelsModified = false;
   void loadPixels();         // the picture into pixelBuffer (if not loaded)
+  // The depth-sort batch: its uniforms (modelview identity) and its geometry.
+  DrawCall sortCall;
+  std::shared_ptr<ImmediateGeometry> sortBatch;
   void writeModifiedPixels();  // pixelBuffer onto the canvas (if modified)
 
   float targetFps = 60;
   double frameTimeAvg = 1.0 / 60;      // EMA of frame time (frameRate() = 1 / this)
   std::function<int()> millisSource;  // virtual clock headless, wall clock in a window
 
-  // The renderer, opening the surface (default 100x100) and beginning the frame if needed.
+  // The renderer, opening the surface (default 100x100) and beginning the frame if needed;
+  // what set() changed and the shapes held for depth sorting go to it first.
   Renderer& gfx();
+  // Every shape's DrawCall: to the renderer now, or, under hint(ENABLE_DEPTH_SORT), into one
+  // batch in eye space that flushSorted() sorts back to front and draws (core/depth_sort.h)
+  // before anything else reaches the renderer, as P3D's flush does.
+  void draw(const DrawCall& dc);
+  void flushSorted();
   bool hasSurface() const { return renderer != nullptr; }
   void openIfNeeded();
   void beginFrame();  // Processing's beginDraw

@@ -102,6 +102,7 @@ struct State {
   // --- hint() (persist across frames, as Processing's hints[]) ---
   bool depthTest = true;        // DISABLE_DEPTH_TEST clears it
   bool depthMask = true;        // DISABLE_DEPTH_MASK clears it
+  bool depthSort = false;       // ENABLE_DEPTH_SORT sets it (core/depth_sort.h)
   int renderer = 2;             // what size() asked for: P3D, or P2D / JAVA2D (drawn by P3D)
 
   // --- beginShape()/vertex()/line()/point() (api/vertex_shapes.cpp) ---

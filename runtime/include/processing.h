@@ -140,7 +140,7 @@ void saveFrame(const std::string& name);  // #### is replaced by frameCount
 // ---------------------------------------------------------------------------------------------
 constexpr int DISABLE_DEPTH_TEST = 2;   // later shapes are drawn over earlier ones, whatever z
 constexpr int ENABLE_DEPTH_TEST = -2;   // (the default)
-constexpr int ENABLE_DEPTH_SORT = 3;    // see the porting guide
+constexpr int ENABLE_DEPTH_SORT = 3;    // triangles sorted back to front (for see-through shapes)
 constexpr int DISABLE_DEPTH_SORT = -3;
 constexpr int DISABLE_DEPTH_MASK = 5;   // shapes are depth-tested but do not write depth
 constexpr int ENABLE_DEPTH_MASK = -5;

@@ -9,6 +9,7 @@ inline const char* const kApiCases[] = {
     "arc_pie",         "arc_negative",    "triangle",       "quad",         "hsb_fill",
     "rgb1_fill",       "hex_background",  "background_alpha", "hex_fill_alpha", "depth_default",
     "depth_disabled",  "depth_mask",      "pixels_gradient", "pixels_set_get", "bezier_fill",
+    "depth_sort",      "depth_unsorted",
 };
 constexpr int kApiCaseCount = int(sizeof(kApiCases) / sizeof(kApiCases[0]));
 

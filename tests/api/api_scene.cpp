@@ -26,6 +26,7 @@ static void defaults() {
   ellipseMode(CENTER);
   hint(ENABLE_DEPTH_TEST);
   hint(ENABLE_DEPTH_MASK);
+  hint(DISABLE_DEPTH_SORT);
   noStroke();
   fill(200, 120, 80);
   background(32);
@@ -126,6 +127,14 @@ void draw() {
     set(150, 75, got);        // one red pixel on the background
     set(-1, 5, color(255));   // outside: ignored
     if (get(150, 75) != got || red(get(10, 10)) != 255 || get(500, 5) != 0u) background(255, 0, 255);
+  } else if (c == "depth_sort" || c == "depth_unsorted") {
+    if (c == "depth_sort") hint(ENABLE_DEPTH_SORT);
+    fill(255, 0, 0, 128);  // the near, see-through one first ...
+    translate(0, 0, 20);
+    rect(60, 45, 80, 60);
+    translate(0, 0, -40);
+    fill(0, 0, 255);  // ... then the far, opaque one
+    rect(40, 30, 120, 90);
   } else if (c == "bezier_fill") {
     bezier(40, 30, 180, 30, 180, 120, 40, 120);
   }

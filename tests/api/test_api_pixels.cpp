@@ -344,6 +344,26 @@ TEST(ApiPixels, DepthHints) {
   }
 }
 
+TEST(ApiPixels, DepthSortDrawsTheFarShapeFirst) {
+  // A red rect of alpha 128/255 at z = 20, drawn first, then an opaque blue one at z = -20
+  // behind it. Blending is src a + dst (1 - a) with a = 128/255.
+  const double a = 128.0 / 255;
+  {
+    // hint(ENABLE_DEPTH_SORT): blue is drawn first, red blends over it: (255 a, 0, 255 (1 - a))
+    FRAME(f, "depth_sort");
+    EXPECT_TRUE(isRGB(f.at(100, 75), int(std::lround(255 * a)), 0, int(std::lround(255 * (1 - a))), 1))
+        << int(f.at(100, 75)[0]) << " " << int(f.at(100, 75)[1]) << " " << int(f.at(100, 75)[2]);
+  }
+  {
+    // in the order drawn: red blends over the background (32) and hides the blue behind it
+    FRAME(f, "depth_unsorted");
+    const int r = int(std::lround(255 * a + 32 * (1 - a))), gb = int(std::lround(32 * (1 - a)));
+    EXPECT_TRUE(isRGB(f.at(100, 75), r, gb, gb, 1))
+        << int(f.at(100, 75)[0]) << " " << int(f.at(100, 75)[1]) << " " << int(f.at(100, 75)[2]);
+    EXPECT_TRUE(isRGB(f.at(50, 75), 0, 0, 255));  // outside the red: blue
+  }
+}
+
 TEST(ApiPixels, PixelsArrayRoundTrip) {
   {
     FRAME(f, "pixels_gradient");  // pixels[x + y * width] = color(x, y, 100), then a white rect

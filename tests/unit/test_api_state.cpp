@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/depth_sort.h"
 #include "core/event_record.h"
 #include "core/events_file.h"
 #include "processing.h"
@@ -386,4 +387,70 @@ TEST(ApiCoordinates, ScreenAndModelAsP3D) {
   EXPECT_NEAR(modelY(0, 0, 0), 20, 1e-3);
   EXPECT_NEAR(modelZ(0, 0, 0), 30, 1e-3);
   EXPECT_NEAR(modelZ(5, 0, 0), 25, 1e-3);  // x turned onto -z
+}
+
+TEST(ApiDepthSort, TrianglesBackToFront) {
+  // Two overlapping triangles on screen, the near one (z = -100 in eye space) first: sorted, the
+  // far one (z = -300) comes first. Perspective of the default 400x300 sketch.
+  fake::freshSketch(400, 300);
+  const glm::mat4 P = ctx().state.projection;
+  Mesh m;
+  m.positions = {-50, -50, -100, 50, -50, -100, 0, 50, -100,    // near
+                 -80, -80, -300, 80, -80, -300, 0, 80, -300};   // far
+  m.triangles = {0, 1, 2, 3, 4, 5};
+  depthSortTriangles(m, P);
+  EXPECT_EQ(m.triangles, (std::vector<uint32_t>{3, 4, 5, 0, 1, 2}));
+  // Apart on screen, they stay in farthest-first order of their nearest points.
+  Mesh apart;
+  apart.positions = {100, 0, -300, 120, 0, -300, 110, 20, -300,  -120, 0, -100, -100, 0, -100, -110, 20, -100};
+  apart.triangles = {3, 4, 5, 0, 1, 2};
+  depthSortTriangles(apart, P);
+  EXPECT_EQ(apart.triangles, (std::vector<uint32_t>{0, 1, 2, 3, 4, 5}));
+  // Three triangles that overlap each other in a cycle (each over the next) end, in some order.
+  Mesh cycle;
+  cycle.positions = {-60, -10, -190, 60, -10, -210, 60, 10, -210,
+                     -10, -60, -210, -10, 60, -190, 10, 60, -190,
+                     60, 60, -200, -60, -60, -195, -50, -60, -205};
+  cycle.triangles = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  depthSortTriangles(cycle, P);
+  EXPECT_EQ(cycle.triangles.size(), 9u);
+}
+
+TEST(ApiDepthSort, ShapesAreHeldAndDrawnAsOneSortedBatch) {
+  auto* rec = fake::freshSketch(400, 300);
+  hint(ENABLE_DEPTH_SORT);
+  fill(255, 0, 0, 128);
+  translate(0, 0, 20);
+  rect(150, 100, 100, 100);  // near
+  translate(0, 0, -40);
+  fill(0, 0, 255);
+  rect(130, 80, 140, 140);   // far
+  box(10);                   // a mesh shape joins the batch too
+  EXPECT_TRUE(rec->draws.empty());  // held until a flush
+  ctx().endFrame();
+  ASSERT_EQ(rec->draws.size(), 1u);
+  const DrawCall& dc = rec->draws[0];
+  EXPECT_EQ(dc.modelview, glm::mat4(1));  // the batch is in eye space
+  // the far rect's triangles come before the near one's: its vertices are blue
+  const auto& t = dc.immediate->fill.triangles;
+  ASSERT_EQ(t.size(), size_t(3 * (2 + 2 + 12)));
+  EXPECT_EQ(dc.immediate->colors[4 * t[0] + 2], 1.0f);  // the first triangle drawn is blue (rect or box)
+  EXPECT_EQ(dc.immediate->colors[4 * t[t.size() - 1] + 0], 1.0f);  // the last is the near red
+  // hint(DISABLE_DEPTH_SORT) draws what is held and goes back to drawing at once
+  ctx().beginFrame();
+  hint(ENABLE_DEPTH_SORT);
+  rect(0, 0, 10, 10);
+  hint(DISABLE_DEPTH_SORT);
+  EXPECT_EQ(rec->draws.size(), 2u);
+  rect(0, 0, 10, 10);
+  EXPECT_EQ(rec->draws.size(), 3u);
+  // another material closes the batch
+  hint(ENABLE_DEPTH_SORT);
+  rect(0, 0, 10, 10);
+  shininess(20);
+  rect(0, 0, 10, 10);
+  EXPECT_EQ(rec->draws.size(), 4u);
+  background(0);  // anything else drawn flushes it
+  EXPECT_EQ(rec->draws.size(), 5u);
+  hint(DISABLE_DEPTH_SORT);
 }
