@@ -12,6 +12,7 @@ using p3d::ctx;
 int width = 100, height = 100, frameCount = 0;
 float frameRate = 60;  // PApplet's initial value; the runner's moving average afterwards
 bool focused = true;
+int pixelDensity = 1, pixelWidth = 100, pixelHeight = 100;
 
 namespace {
 constexpr int kMaxSize = 16384;  // larger than any GL_MAX_RENDERBUFFER_SIZE we can rely on
@@ -41,8 +42,8 @@ void size(int w, int h, int renderer) {
   c.sizeCalled = true;
   c.state.renderer = renderer == JAVA2D || renderer == P2D ? renderer : P3D;
   c.state.resize(w, h);
-  ::width = w;
-  ::height = h;
+  ::width = ::pixelWidth = w;
+  ::height = ::pixelHeight = h;
   // The surface opens at the first drawing call (or after setup()), so smooth() and
   // noSmooth() may still follow size(), as in Processing.
 }
@@ -58,6 +59,17 @@ void p3d_frameRate(float fps) {
 }
 
 float p3d_frameRate() { return ::frameRate; }
+
+// Processing draws pixelDensity(2) at twice the resolution on high-DPI screens. Here the canvas
+// is always width x height pixels and the window scales it to the screen (docs: the live window).
+void p3d_pixelDensity(int density) {
+  if (density == 1) return;
+  p3d::warnOnce("pixelDensity:value", "pixelDensity(" + std::to_string(density) +
+                                          "): this runtime draws at density 1 (a high-DPI window scales the "
+                                          "picture); pixelDensity stays 1");
+}
+
+int displayDensity() { return 1; }
 
 int millis() { return ctx().millisSource ? ctx().millisSource() : 0; }
 

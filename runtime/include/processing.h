@@ -44,11 +44,13 @@
 // C++ cannot give a variable and a function one name, so the callbacks are really named
 // p3d_mousePressed() and p3d_keyPressed(): the macros below rename them wherever the name is
 // followed by "(", and leave every other use to the variable. frameRate works the same way:
-// frameRate(30) sets the rate, frameRate reads it (frameRate() reads it too).
+// frameRate(30) sets the rate, frameRate reads it (frameRate() reads it too); so does
+// pixelDensity.
 // ---------------------------------------------------------------------------------------------
 #define mousePressed(...) p3d_mousePressed(__VA_ARGS__)
 #define keyPressed(...) p3d_keyPressed(__VA_ARGS__)
 #define frameRate(...) p3d_frameRate(__VA_ARGS__)
+#define pixelDensity(...) p3d_pixelDensity(__VA_ARGS__)
 
 void setup();
 void draw();
@@ -119,11 +121,15 @@ extern int height;      // sketch height in pixels
 extern int frameCount;  // 0 during setup(), 1 in the first draw()
 extern float frameRate; // the measured frame rate (a moving average; 60 at the start)
 extern bool focused;    // Processing: whether the window has the keyboard; always true here
+extern int pixelDensity;              // always 1 here: a high-DPI window scales the picture
+extern int pixelWidth, pixelHeight;   // width * pixelDensity, height * pixelDensity
 
 void size(int w, int h);                // Processing's default (2D) renderer: drawn by P3D
 void size(int w, int h, int renderer);  // P3D (or P2D, JAVA2D: drawn by P3D)
 void p3d_frameRate(float fps);  // frameRate(fps): the target frame rate (default 60)
 float p3d_frameRate();          // frameRate(): the same as the variable frameRate
+void p3d_pixelDensity(int density);  // pixelDensity(d): 1 (or 2: drawn at 1, with one message)
+int displayDensity();           // 1
 int millis();               // ms since start; exactly frameCount * 1000 / fps when headless
 void noLoop();
 void loop();

@@ -17,12 +17,13 @@ cat >"$tmp/literal.cpp" <<'CPP'
 #include "processing.h"
 int presses = 0;
 float spin = 0.0;
-void setup() { size(200, 200, P3D); frameRate(30); }
+void setup() { size(200, 200, P3D); frameRate(30); pixelDensity(displayDensity()); }
 void draw() {
   if (!mousePressed) lights();     // the variable
   if (keyPressed && key == 'a') spin += 0.1;
   if (frameRate < 10) println("slow: " + str(frameRate));
   float rate = frameRate();        // the old getter too
+  if (pixelDensity * pixelWidth > 0 && focused) presses += 0;
   println(rate, presses);
 }
 void mousePressed() { presses++; }  // the callback

@@ -82,6 +82,18 @@ TEST(ApiNames, FrameRateIsTheVariableAndTheSetter) {
   EXPECT_FLOAT_EQ(frameRate, 30.0f);
 }
 
+TEST(ApiNames, PixelDensityIsTheVariableAndTheSetter) {
+  fake::freshSketch(300, 200);
+  EXPECT_EQ(pixelDensity, 1);
+  EXPECT_EQ(pixelWidth, 300);
+  EXPECT_EQ(pixelHeight, 200);
+  pixelDensity(displayDensity());  // 1: silent
+  EXPECT_EQ(warnCount("pixelDensity:value"), 0);
+  pixelDensity(2);  // drawn at 1, said once
+  EXPECT_EQ(pixelDensity, 1);
+  EXPECT_EQ(warnCount("pixelDensity:value"), 1);
+}
+
 TEST(ApiNames, MouseClickedAfterAClickNotAfterADrag) {
   fake::freshSketch();
   gCalls.clear();
