@@ -79,10 +79,11 @@ std::string group(const std::string& s) {
 std::string formatFloat(float num, int left, int right, bool commas) {
   if (std::isnan(num)) return "NaN";                  // DecimalFormatSymbols' NaN
   if (std::isinf(num)) return num < 0 ? "-\u221E" : "\u221E";  // and infinity
-  if (left < 0) left = 0;
-  if (right < 0) right = 0;
+  // DecimalFormat uses at most 309 integer and 340 fraction digits for a double.
+  left = left < 0 ? 0 : (left > 309 ? 309 : left);
+  right = right < 0 ? 0 : (right > 340 ? 340 : right);
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%.*f", right == 0 ? 3 : (right > 340 ? 340 : right), double(num));
+  std::snprintf(buf, sizeof buf, "%.*f", right == 0 ? 3 : right, double(num));
   std::string s = buf;
   if (right == 0) {  // at most 3 decimals, none shown when they are zeros
     while (s.back() == '0') s.pop_back();
@@ -100,6 +101,7 @@ std::string formatFloat(float num, int left, int right, bool commas) {
 }
 
 std::string formatInt(long long num, int digits, bool commas) {
+  if (digits > 309) digits = 309;  // DecimalFormat's limit, as for floats
   std::string s = std::to_string(num < 0 ? -num : num);
   if (digits > 0 && s.size() < size_t(digits)) s.insert(0, size_t(digits) - s.size(), '0');
   if (num < 0) s.insert(0, "-");

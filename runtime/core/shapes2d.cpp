@@ -5,6 +5,7 @@
 #include "color.h"  // javaInt
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 namespace p3d {
@@ -60,7 +61,7 @@ Primitive arcPrimitive(float x, float y, float w, float h, float start, float st
   int startLUT = javaInt(0.5f + (start / kTwoPi) * float(kSinCosLength));
   int stopLUT = javaInt(0.5f + (stop / kTwoPi) * float(kSinCosLength));
   // the length before wrapping the indices, so that startLUT <= stopLUT
-  int length = std::min(std::max(stopLUT - startLUT, 0), kSinCosLength);
+  int length = int(std::min(std::max(int64_t(stopLUT) - int64_t(startLUT), int64_t(0)), int64_t(kSinCosLength)));
   const bool fullCircle = length == kSinCosLength;
   if (fullCircle && mode == kChord) {  // no overlapping vertices (the closing edge)
     length -= 1;
