@@ -90,7 +90,8 @@ target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
 set_source_files_properties(runtime/render/cpu_vertex.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
-add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)
+add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp runtime/main/guard.cpp
+            runtime/main/process_setup.cpp)
 target_include_directories(p3d PRIVATE runtime)
 target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
 target_compile_options(p3d PRIVATE ${P3D_WARNINGS})

@@ -74,7 +74,11 @@ void noSmooth() { smooth(1); }
 void saveFrame() { saveFrame("screen-####.png"); }
 void saveFrame(const std::string& name) {
   std::string error;
-  if (!ctx().save(name, error)) p3d::warnOnce("saveFrame:" + name, "saveFrame(): " + error);
+  // As Processing: a message and the sketch goes on; the run then exits 1 (output was lost).
+  if (!ctx().save(name, error)) {
+    p3d::warnOnce("saveFrame:" + name, "saveFrame(): " + error);
+    ctx().outputLost = true;
+  }
 }
 
 void println(const std::string& s) { std::printf("%s\n", s.c_str()); std::fflush(stdout); }

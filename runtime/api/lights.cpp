@@ -4,6 +4,7 @@
 // (PGraphicsOpenGL.lightPosition / lightNormal); lightFalloff() and lightSpecular() only set
 // the values that lights created afterwards copy. All lights are dropped at each frame start.
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "../core/context.h"
@@ -38,7 +39,29 @@ glm::vec3 eyeDirection(const char* call, float nx, float ny, float nz) {
   return d / len;
 }
 
+// A NaN or infinite colour, position or direction would light nothing silently (a NaN
+// channel clamps to 0: a NaN ambientLight turned the sphere black) or poison the shading:
+// the call is ignored with one message, as transform calls are (transform.cpp).
+bool finiteLightArgs(const char* call, std::initializer_list<float> v) {
+  for (float f : v)
+    if (!std::isfinite(f)) {
+      std::string a;
+      for (float x : v) a += (a.empty() ? "" : ", ") + std::to_string(x);
+      p3d::warnOnce(std::string(call) + ":nonfinite",
+                    std::string(call) + "(" + a + "): the values must be finite numbers; ignored");
+      return false;
+    }
+  return true;
+}
+
 void add(const char* call, Light l) {
+  // Finite arguments can still overflow in eye space (a position of 3e38 under a scale).
+  const glm::vec4& p = l.position;
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w))) {
+    p3d::warnOnce(std::string(call) + ":overflow",
+                  std::string(call) + "(): the position is past the float range once transformed; ignored");
+    return;
+  }
   if (!ctx().state.addLight(l))
     p3d::warnOnce("lights:max", std::string(call) + "(): can only create 8 lights; this one and "
                                     "any further lights in this frame are ignored");
@@ -63,6 +86,7 @@ void noLights() {
 
 void ambientLight(float r, float g, float b) { ambientLight(r, g, b, 0, 0, 0); }
 void ambientLight(float r, float g, float b, float x, float y, float z) {
+  if (!finiteLightArgs("ambientLight", {r, g, b, x, y, z})) return;
   Light l;
   l.kind = LightKind::Ambient;
   l.ambient = lightRgb(r, g, b);
@@ -72,6 +96,7 @@ void ambientLight(float r, float g, float b, float x, float y, float z) {
 }
 
 void directionalLight(float r, float g, float b, float nx, float ny, float nz) {
+  if (!finiteLightArgs("directionalLight", {r, g, b, nx, ny, nz})) return;
   Light l;
   l.kind = LightKind::Directional;
   l.diffuse = lightRgb(r, g, b);
@@ -83,6 +108,7 @@ void directionalLight(float r, float g, float b, float nx, float ny, float nz) {
 }
 
 void pointLight(float r, float g, float b, float x, float y, float z) {
+  if (!finiteLightArgs("pointLight", {r, g, b, x, y, z})) return;
   Light l;
   l.kind = LightKind::Point;
   l.diffuse = lightRgb(r, g, b);
@@ -94,6 +120,7 @@ void pointLight(float r, float g, float b, float x, float y, float z) {
 
 void spotLight(float r, float g, float b, float x, float y, float z, float nx, float ny, float nz,
                float angle, float concentration) {
+  if (!finiteLightArgs("spotLight", {r, g, b, x, y, z, nx, ny, nz, angle, concentration})) return;
   Light l;
   l.kind = LightKind::Spot;
   l.diffuse = lightRgb(r, g, b);
@@ -121,4 +148,6 @@ void lightFalloff(float constant, float linear, float quadratic) {
 }
 
 void lightSpecular(float gray) { lightSpecular(gray, gray, gray); }
-void lightSpecular(float r, float g, float b) { ctx().state.currentLightSpecular = lightRgb(r, g, b); }
+void lightSpecular(float r, float g, float b) {
+  if (finiteLightArgs("lightSpecular", {r, g, b})) ctx().state.currentLightSpecular = lightRgb(r, g, b);
+}

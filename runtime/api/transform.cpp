@@ -7,6 +7,7 @@
 
 #include "../core/context.h"
 #include "../core/message.h"
+#include "modelview.h"
 #include "processing.h"
 
 using p3d::ctx;
@@ -34,9 +35,21 @@ bool finiteArgs(const char* call, std::initializer_list<float> v) {
 }
 }  // namespace
 
+bool p3d::setModelview(const char* call, const std::string& a, const glm::mat4& m) {
+  for (int c = 0; c < 4; c++)
+    for (int r = 0; r < 4; r++)
+      if (!std::isfinite(m[c][r])) {
+        p3d::warnOnce(std::string(call) + ":overflow",
+                      std::string(call) + "(" + a + "): the transformation overflows the float range; ignored");
+        return false;
+      }
+  mv() = m;
+  return true;
+}
+
 void translate(float x, float y, float z) {
   if (!finiteArgs("translate", {x, y, z})) return;
-  mv() = glm::translate(mv(), glm::vec3(x, y, z));
+  p3d::setModelview("translate", args({x, y, z}), glm::translate(mv(), glm::vec3(x, y, z)));
 }
 void rotate(float angle) { rotateZ(angle); }
 void rotate(float angle, float x, float y, float z) {
@@ -48,22 +61,22 @@ void rotate(float angle, float x, float y, float z) {
                                      ", " + std::to_string(z) + ") has no length; not rotating");
     return;
   }
-  mv() = glm::rotate(mv(), angle, axis / len);
+  p3d::setModelview("rotate", args({angle, x, y, z}), glm::rotate(mv(), angle, axis / len));
 }
 void rotateX(float angle) {
-  if (finiteArgs("rotateX", {angle})) mv() = glm::rotate(mv(), angle, glm::vec3(1, 0, 0));
+  if (finiteArgs("rotateX", {angle})) p3d::setModelview("rotateX", args({angle}), glm::rotate(mv(), angle, glm::vec3(1, 0, 0)));
 }
 void rotateY(float angle) {
-  if (finiteArgs("rotateY", {angle})) mv() = glm::rotate(mv(), angle, glm::vec3(0, 1, 0));
+  if (finiteArgs("rotateY", {angle})) p3d::setModelview("rotateY", args({angle}), glm::rotate(mv(), angle, glm::vec3(0, 1, 0)));
 }
 void rotateZ(float angle) {
-  if (finiteArgs("rotateZ", {angle})) mv() = glm::rotate(mv(), angle, glm::vec3(0, 0, 1));
+  if (finiteArgs("rotateZ", {angle})) p3d::setModelview("rotateZ", args({angle}), glm::rotate(mv(), angle, glm::vec3(0, 0, 1)));
 }
 void scale(float s) { scale(s, s, s); }
 // scale(0) and negative scales are legal Processing: a flat or mirrored object (mirrored
 // geometry winds the other way on screen, so P3D lights its outside as a back face).
 void scale(float x, float y, float z) {
-  if (finiteArgs("scale", {x, y, z})) mv() = glm::scale(mv(), glm::vec3(x, y, z));
+  if (finiteArgs("scale", {x, y, z})) p3d::setModelview("scale", args({x, y, z}), glm::scale(mv(), glm::vec3(x, y, z)));
 }
 
 void pushMatrix() {

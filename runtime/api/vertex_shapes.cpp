@@ -19,6 +19,7 @@
 #include "../core/context.h"
 #include "../core/message.h"
 #include "../core/tessellate.h"
+#include "modelview.h"
 #include "processing.h"
 
 using p3d::ctx;
@@ -269,8 +270,8 @@ void applyMatrix(float n00, float n01, float n02, float n03, float n10, float n1
   glm::mat4 m;
   for (int r = 0; r < 4; r++)
     for (int c = 0; c < 4; c++) m[c][r] = n[4 * r + c];
-  auto& mv = ctx().state.modelview;
-  mv = mv * m;  // PMatrix3D.apply: the new matrix acts first on the shape's coordinates
+  // PMatrix3D.apply: the new matrix acts first on the shape's coordinates
+  p3d::setModelview("applyMatrix", "...", ctx().state.modelview * m);
 }
 
 void pushStyle() {

@@ -36,6 +36,7 @@ class Context {
   bool frameBegun = false;
   bool firstFrame = true;  // the setup() frame clears to the background colour
   bool looping = true, redrawRequested = false, exitRequested = false;
+  bool outputLost = false;  // a saveFrame() failed (its message printed): the run exits 1
   int requestedSamples = 2;  // Processing's smooth(): 2x MSAA
   // Processing's way, for the benchmark (environment P3D_PLAIN): "1" turns both off,
   // "shader" only the shader specialisation (one shader with every term of every light and a
@@ -54,7 +55,8 @@ class Context {
   void beginFrame();  // Processing's beginDraw
   void endFrame();    // Processing's endDraw
   // Writes the current picture to a PNG (#### replaced by frameCount). On failure returns
-  // false and sets `error` (it prints nothing).
+  // false and sets `error` (it prints nothing), also when the memory for the read-back runs
+  // out.
   bool save(const std::string& pattern, std::string& error);
 
   void reset();  // back to a fresh sketch (tests)
@@ -62,7 +64,10 @@ class Context {
 
 Context& ctx();
 
-// "dir/f-####.png" with frame 7 -> "dir/f-0007.png" (as Processing's insertFrame).
+// Processing's insertFrame: "dir/f-####.png" with frame 7 -> "dir/f-0007.png"; the span
+// from the first to the last '#' is replaced ("a#b#c" -> "a007c"); a lone '#' is kept.
 std::string insertFrame(const std::string& pattern, int frame);
+// Whether insertFrame changes the name (--out then saves every frame).
+bool isFramePattern(const std::string& pattern);
 
 }  // namespace p3d

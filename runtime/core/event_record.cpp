@@ -4,6 +4,8 @@
 #include <cstring>
 
 #include "../include/processing.h"
+#include "output_file.h"
+#include "utf8.h"
 
 namespace p3d {
 
@@ -25,6 +27,8 @@ std::string keyName(int k, int code) {
   // A character: keyFromName gives it the keyCode of its upper-case ASCII value; '#' would
   // start a comment.
   if (k > 32 && k < 127 && k != '#') return std::string(1, char(k));
+  // Beyond ASCII: the character itself, in UTF-8 (keyFromName gives it keyCode 0).
+  if (k >= 0xA0 && k <= 0xFFFD && !(k >= 0xD800 && k <= 0xDFFF)) return encodeUtf8(uint32_t(k));
   return "";
 }
 
@@ -63,36 +67,49 @@ std::string EventRecorder::format(const InputEvent& e, int mx, int my) {
 
 bool EventRecorder::open(const std::string& path, std::string& error) {
   close();
-  file_ = std::fopen(path.c_str(), "w");
+  std::string why;
+  file_ = openOutputStream(path, why);
   if (!file_) {
-    error = "--record: cannot write " + path + " (" + std::strerror(errno) + ")";
+    error = "--record: cannot write " + path + ": " + why;
     return false;
   }
   path_ = path;
-  std::fputs("# recorded with --record: replay with --headless --events FILE\n", file_);
-  std::fflush(file_);
-  return true;
+  return put("# recorded with --record: replay with --headless --events FILE\n", error);
 }
 
-void EventRecorder::write(long frame, const InputEvent& e) {
-  if (!file_ || e.type == EventType::Save) return;
-  std::string text = format(e, ::mouseX, ::mouseY);
+bool EventRecorder::put(const std::string& text, std::string& error) {
+  std::string why;
+  if (writeChecked(file_, text, why)) return true;
+  error = "--record: cannot write " + path_ + ": " + why;
+  return false;
+}
+
+bool EventRecorder::write(long frame, const InputEvent& e, std::string& error) {
+  if (!file_ || e.type == EventType::Save) return true;
+  std::string text = format(e, ::mouseX, ::mouseY), lines;
   // Every line of the text gets the frame number (a press may come with its mouse line).
   size_t start = 0;
   while (start <= text.size()) {
     size_t nl = text.find('\n', start);
     std::string line = text.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
-    if (line.rfind("#", 0) == 0) std::fprintf(file_, "%s\n", line.c_str());
-    else std::fprintf(file_, "%ld %s\n", frame, line.c_str());
+    lines += (line.rfind("#", 0) == 0 ? line : std::to_string(frame) + " " + line) + "\n";
     if (nl == std::string::npos) break;
     start = nl + 1;
   }
-  std::fflush(file_);
+  return put(lines, error);
+}
+
+bool EventRecorder::close(std::string& error) {
+  if (!file_) return true;
+  const bool ok = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!ok) error = "--record: cannot write " + path_ + ": " + std::strerror(errno);
+  return ok;
 }
 
 void EventRecorder::close() {
-  if (file_) std::fclose(file_);
-  file_ = nullptr;
+  std::string ignored;
+  close(ignored);
 }
 
 }  // namespace p3d

@@ -26,7 +26,9 @@ class EventRecorder {
   bool isOpen() const { return file_ != nullptr; }
   // One delivered event at frame F (Save events are skipped). Flushed: a test can read the
   // file while the sketch runs, and a killed sketch leaves it complete up to its last frame.
-  void write(long frame, const InputEvent& e);
+  // Checked: false with `error` ("--record: cannot write PATH: WHY") when it is not written.
+  bool write(long frame, const InputEvent& e, std::string& error);
+  bool close(std::string& error);  // false when the last bytes could not be written
   void close();
   ~EventRecorder() { close(); }
 
@@ -35,6 +37,7 @@ class EventRecorder {
   static std::string format(const InputEvent& e, int mouseX, int mouseY);
 
  private:
+  bool put(const std::string& text, std::string& error);
   std::FILE* file_ = nullptr;
   std::string path_;
 };

@@ -1,11 +1,13 @@
 #include "events_file.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "../include/processing.h"
+#include "input_file.h"
+#include "utf8.h"
 
 namespace p3d {
 
@@ -16,6 +18,14 @@ bool parseWholeNumber(const std::string& s, long& v) {
   long x = std::strtol(s.c_str(), &end, 10);
   if (errno != 0 || *end != '\0') return false;
   v = x;
+  return true;
+}
+
+bool looksLikeWholeNumber(const std::string& s) {
+  size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
+  if (i == s.size()) return false;
+  for (; i < s.size(); i++)
+    if (s[i] < '0' || s[i] > '9') return false;
   return true;
 }
 
@@ -32,6 +42,19 @@ bool parseEvents(const std::string& text, const std::string& name,
   };
   while (std::getline(in, raw)) {
     lineNo++;
+    // An events file is UTF-8 text: say exactly where it is not (an editor's byte-order
+    // mark, a NUL byte, another encoding) rather than fail on a word that looks fine.
+    if (lineNo == 1 && raw.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      return fail("the file starts with a UTF-8 byte-order mark (bytes EF BB BF); save it as UTF-8 without one");
+    if (size_t nul = raw.find('\0'); nul != std::string::npos)
+      return fail("a NUL byte at column " + std::to_string(nul + 1) + " (an events file is UTF-8 text)");
+    if (size_t bad = firstInvalidUtf8(raw); bad != std::string::npos) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(raw[bad]));
+      return fail(std::string("not UTF-8: byte ") + hex + " at column " + std::to_string(bad + 1) +
+                  " (an events file is UTF-8 text)");
+    }
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();  // a CRLF file
     if (size_t hash = raw.find('#'); hash != std::string::npos) {
       // '#' inside a save path (frame pattern) is kept: only a '#' that starts a word comments.
       if (hash == 0 || raw[hash - 1] == ' ' || raw[hash - 1] == '\t') raw.resize(hash);
@@ -41,10 +64,11 @@ bool parseEvents(const std::string& text, const std::string& name,
     for (std::string t; words >> t;) w.push_back(t);
     if (w.empty()) continue;
     long frame = 0;
-    if (!parseWholeNumber(w[0], frame) || frame < 0)
+    const bool number = parseWholeNumber(w[0], frame);
+    if (!number && !looksLikeWholeNumber(w[0]))
       return fail("expected a frame number (0 or more) first, got '" + w[0] + "'");
-    if (frame > kMaxEventFrame)
-      return fail("frame " + w[0] + " is too large (at most " + std::to_string(kMaxEventFrame) + ")");
+    if (!number || frame < 0 || frame > kMaxEventFrame)  // (!number: past the range of long)
+      return fail("frame " + w[0] + " is out of range: frames are 0 to " + std::to_string(kMaxEventFrame));
     if (frame < lastFrame)
       return fail("frame " + std::to_string(frame) + " comes after frame " +
                   std::to_string(lastFrame) + "; events must be in frame order");
@@ -64,8 +88,11 @@ bool parseEvents(const std::string& text, const std::string& name,
       if (!args(2, 2, "mouse X Y")) return false;
       long x, y;
       auto inRange = [](long v) { return v >= -1000000 && v <= 1000000; };  // (labs(LONG_MIN) overflows)
-      if (!parseWholeNumber(w[2], x) || !parseWholeNumber(w[3], y) || !inRange(x) || !inRange(y))
+      const bool numbers = parseWholeNumber(w[2], x) && parseWholeNumber(w[3], y);
+      if (!numbers && !(looksLikeWholeNumber(w[2]) && looksLikeWholeNumber(w[3])))
         return fail("mouse position must be two integers, got '" + w[2] + " " + w[3] + "'");
+      if (!numbers || !inRange(x) || !inRange(y))
+        return fail("mouse position '" + w[2] + " " + w[3] + "' is out of range: -1000000 to 1000000");
       e.type = EventType::MouseMove;
       e.x = int(x);
       e.y = int(y);
@@ -78,9 +105,14 @@ bool parseEvents(const std::string& text, const std::string& name,
       out.push_back(se);
     } else if (what == "key" || what == "keydown" || what == "keyup") {
       if (!args(1, 1, "key|keydown|keyup C")) return false;
-      if (!keyFromName(w[2], e.key, e.keyCode))
+      if (!keyFromName(w[2], e.key, e.keyCode)) {
+        uint32_t cp = 0;
+        if (utf8Sequence(w[2], 0, cp) == int(w[2].size()) && cp > 0xFFFF)
+          return fail("key '" + w[2] + "' is outside the Basic Multilingual Plane: Processing's key is one "
+                      "UTF-16 unit (U+0021..U+FFFD)");
         return fail("unknown key '" + w[2] + "' (a character, or UP DOWN LEFT RIGHT ENTER ESC TAB "
                     "BACKSPACE DELETE SPACE SHIFT CONTROL ALT)");
+      }
       e.type = what == "keyup" ? EventType::KeyUp : EventType::KeyDown;
       out.push_back(se);
       if (what == "key") {  // press and release in the same frame
@@ -100,14 +132,14 @@ bool parseEvents(const std::string& text, const std::string& name,
 }
 
 bool loadEvents(const std::string& path, std::vector<ScheduledEvent>& out, std::string& error) {
-  std::ifstream f(path);
-  if (!f) {
-    error = path + ": cannot open the events file";
+  // A regular file, or a pipe (--events <(generator)): read whole, then parsed. 256 MB is
+  // some ten million events; more is not an events file (yes | ... would never end).
+  std::string text, why;
+  if (!readInputFile(path, /*allowPipe=*/true, size_t(256) << 20, text, why)) {
+    error = path + ": cannot read the events file: " + why;
     return false;
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parseEvents(ss.str(), path, out, error);
+  return parseEvents(text, path, out, error);
 }
 
 }  // namespace p3d

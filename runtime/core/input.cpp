@@ -7,6 +7,7 @@
 
 #include "../include/processing.h"
 #include "context.h"
+#include "utf8.h"
 
 // The sketch-facing input globals (processing.h).
 int mouseX = 0, mouseY = 0, pmouseX = 0, pmouseY = 0, mouseButton = 0;
@@ -25,7 +26,10 @@ struct InputMemory {
 };
 InputMemory mem;
 
-void call(Callback cb) {
+const char* gHandler = "";  // the handler deliver() calls (or called last), for guard messages
+
+void call(Callback cb, const char* name) {
+  gHandler = name;
   if (cb) cb();
 }
 }  // namespace
@@ -52,8 +56,19 @@ bool keyFromName(const std::string& name, int& k, int& code) {
     code = std::toupper(static_cast<unsigned char>(name[0]));
     return true;
   }
+  // Any other one character Processing's `key` (a UTF-16 unit) can hold: U+00A0..U+FFFD
+  // (not the C1 controls, not CODED = U+FFFF). Its keyCode is 0, java.awt's VK_UNDEFINED:
+  // which key types it depends on the keyboard layout.
+  uint32_t cp = 0;
+  if (!name.empty() && utf8Sequence(name, 0, cp) == int(name.size()) && cp >= 0xA0 && cp <= 0xFFFD) {
+    k = int(cp);
+    code = 0;
+    return true;
+  }
   return false;
 }
+
+const char* handlerBeingCalled() { return gHandler; }
 
 bool buttonFromName(const std::string& name, int& button) {
   if (name.empty() || name == "LEFT") button = LEFT;
@@ -92,9 +107,9 @@ void deliver(const InputEvent& e) {
         mem.dmouseY = mouseY;
         mem.firstMouse = false;
       }
-      if (e.type == EventType::MousePress) call(cb.mousePressed);
-      else if (e.type == EventType::MouseRelease) call(cb.mouseReleased);
-      else call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved);
+      if (e.type == EventType::MousePress) call(cb.mousePressed, "mousePressed");
+      else if (e.type == EventType::MouseRelease) call(cb.mouseReleased, "mouseReleased");
+      else call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved, mouseIsPressed ? "mouseDragged" : "mouseMoved");
       if (motion) {
         mem.emouseX = mouseX;
         mem.emouseY = mouseY;
@@ -106,12 +121,12 @@ void deliver(const InputEvent& e) {
       keyCode = e.keyCode;
       mem.held.emplace_back(e.keyCode, e.key);
       keyIsPressed = true;
-      call(cb.keyPressed);
+      call(cb.keyPressed, "keyPressed");
       // Processing sends keyTyped only for printable keys.
       // P3D's typed event carries keyCode 0 (PSurfaceJOGL), so keyCode reads 0 from here on.
       if (key != CODED && key >= 32 && key != DELETE) {
         keyCode = 0;
-        call(cb.keyTyped);
+        call(cb.keyTyped, "keyTyped");
       }
       // ESC quits after keyPressed() returns, unless the handler changed key.
       if (key == ESC) ctx().exitRequested = true;
@@ -124,7 +139,7 @@ void deliver(const InputEvent& e) {
       h.erase(std::remove_if(h.begin(), h.end(), [&](auto& p) { return p.first == e.keyCode; }),
               h.end());
       keyIsPressed = !h.empty();
-      call(cb.keyReleased);
+      call(cb.keyReleased, "keyReleased");
       break;
     }
     case EventType::Save:

@@ -21,8 +21,13 @@ struct InputEvent {
 };
 
 // Processing's (key, keyCode) for a name used in events files and tests: "a", "A", "UP",
-// "ESC", "SPACE", ... Returns false for an unknown name.
+// "ESC", "SPACE", ..., or one UTF-8 character U+00A0..U+FFFD ("é": key 0xE9, keyCode 0).
+// Returns false for an unknown name.
 bool keyFromName(const std::string& name, int& key, int& keyCode);
+
+// The name of the handler deliver() is calling ("keyPressed", "mouseDragged", ...) or called
+// last: an exception thrown from it is reported with this name (runtime/main/guard.h).
+const char* handlerBeingCalled();
 
 // Mouse button from "LEFT" / "RIGHT" / "CENTER" (empty = LEFT).
 bool buttonFromName(const std::string& name, int& button);

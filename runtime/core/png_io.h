@@ -1,6 +1,6 @@
 // png_io.h - PNG files through libpng, and PFM (float) files for the tests that compare
-// colours before they are rounded to 8 bits. Writes are atomic: a file is never left half
-// written.
+// colours before they are rounded to 8 bits. Writes are all or nothing (output_file.h): a
+// file is never left half written, and a failure says why ("No space left on device").
 #pragma once
 #include <string>
 
@@ -8,8 +8,8 @@
 
 namespace p3d {
 
-// Writes RGB (alpha dropped: P3D frames are opaque) to path via a temporary file + rename.
-// On failure returns false and sets `error`.
+// Writes RGB (alpha dropped: P3D frames are opaque) to path, all or nothing. On failure
+// returns false and sets `error` ("cannot write PATH: WHY"); it prints nothing.
 bool writePng(const std::string& path, const Image& img, std::string& error);
 // Reads any 8-bit PNG as RGBA (tests, tools).
 bool readPng(const std::string& path, Image& img, std::string& error);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ear_clip.h"
 #include "processing.h"
 
 namespace p3d {
@@ -99,11 +100,6 @@ double cross2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-// p inside or on the triangle (a, b, c), which is counter-clockwise.
-bool inTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  return cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0;
-}
-
 }  // namespace
 
 std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& pos) {
@@ -126,71 +122,14 @@ std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& pos) {
   for (size_t i = 1; i < n; i++) extent = std::fmax(extent, glm::length(p[i] - p[0]));
   const double eps = 1e-12 * extent * extent;
 
-  std::vector<uint32_t> ring(n);
-  for (size_t i = 0; i < n; i++) ring[i] = uint32_t(i);
-
   bool convex = true;
-  for (size_t i = 0; i < n && convex; i++)
-    convex = cross2(p[ring[(i + n - 1) % n]], p[ring[i]], p[ring[(i + 1) % n]]) >= -eps;
-  if (convex || n > size_t(kMaxEarClipVertices)) {
+  for (size_t i = 0; i < n && convex; i++) convex = cross2(p[(i + n - 1) % n], p[i], p[(i + 1) % n]) >= -eps;
+  if (convex) {
     for (uint32_t i = 1; i + 1 < n; i++)
       if (std::fabs(cross2(p[0], p[i], p[i + 1])) > eps) out.insert(out.end(), {0, i, i + 1});
     return out;
   }
-
-  // Ear clipping: cut a convex corner whose triangle holds no other remaining vertex, until
-  // three are left. A corner with no area (collinear or repeated vertex) is cut without a
-  // triangle. When no ear is found (self-intersecting input) the most convex corner is cut, so
-  // the loop always ends after n - 2 cuts.
-  size_t guard = 0;
-  size_t i = 0;
-  while (ring.size() > 3) {
-    const size_t m = ring.size();
-    size_t a = (i + m - 1) % m, c = (i + 1) % m;
-    double area = cross2(p[ring[a]], p[ring[i]], p[ring[c]]);
-    bool ear = false;
-    if (std::fabs(area) <= eps) {
-      ring.erase(ring.begin() + long(i));
-      guard = 0;
-      if (i >= ring.size()) i = 0;
-      continue;
-    }
-    if (area > 0) {
-      ear = true;
-      for (size_t k = 0; k < m && ear; k++) {
-        if (k == a || k == i || k == c) continue;
-        const glm::dvec2& q = p[ring[k]];
-        if (q == p[ring[a]] || q == p[ring[i]] || q == p[ring[c]]) continue;  // a touching vertex
-        if (inTriangle(q, p[ring[a]], p[ring[i]], p[ring[c]])) ear = false;
-      }
-    }
-    if (!ear && ++guard > m) {
-      // No ear in a whole turn: take the corner with the largest positive area.
-      size_t best = i;
-      double bestArea = -1;
-      for (size_t k = 0; k < m; k++) {
-        double ar = cross2(p[ring[(k + m - 1) % m]], p[ring[k]], p[ring[(k + 1) % m]]);
-        if (ar > bestArea) bestArea = ar, best = k;
-      }
-      i = best, a = (i + m - 1) % m, c = (i + 1) % m;
-      ear = bestArea > eps;
-      if (!ear) {  // nothing convex is left: drop the corner
-        ring.erase(ring.begin() + long(i));
-        guard = 0;
-        if (i >= ring.size()) i = 0;
-        continue;
-      }
-    }
-    if (ear) {
-      out.insert(out.end(), {ring[a], ring[i], ring[c]});
-      ring.erase(ring.begin() + long(i));
-      guard = 0;
-      if (i >= ring.size()) i = 0;
-    } else {
-      i = (i + 1) % m;
-    }
-  }
-  if (cross2(p[ring[0]], p[ring[1]], p[ring[2]]) > eps) out.insert(out.end(), {ring[0], ring[1], ring[2]});
+  earClip(p, eps, out);  // any size (ear_clip.h)
   return out;
 }
 

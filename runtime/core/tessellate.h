@@ -39,8 +39,7 @@ glm::vec3 newellNormal(const std::vector<glm::vec3>& pos);
 // input winding. A simple polygon of n vertices, no three consecutive ones collinear, gives
 // n - 2 triangles; collinear and repeated vertices are cut away without a triangle; a polygon
 // with no area gives none. Self-intersecting input still terminates (some triangles may then
-// overlap). Convex polygons (and very large concave ones, over kMaxEarClipVertices) are fanned.
-constexpr int kMaxEarClipVertices = 4096;
+// overlap). Convex polygons are fanned; concave ones of any size are ear-clipped (ear_clip.h).
 std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& pos);
 
 // Processing's automatic normals (normal() not called in the shape; InGeometry.calc*Normals):

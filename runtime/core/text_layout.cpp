@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 
+#include "input_file.h"
 #include "message.h"
 
 namespace p3d {
@@ -234,11 +234,22 @@ std::vector<uint32_t> decodeUtf8(const std::string& s) {
 }
 
 std::string findDefaultFontPath() {
+  std::string why;
+  return findDefaultFontPath(why);
+}
+
+// Every candidate must be a readable regular file (input_file.h): a name too long, a link
+// loop or a FIFO is "no font" with its reason, never an exception or a read that blocks.
+std::string findDefaultFontPath(std::string& why) {
   const char* env = std::getenv("P3D_FONT");  // a test (or a student) can point at another font
-  if (env) return std::filesystem::exists(env) ? std::string(env) : std::string();
+  if (env) {
+    if (isReadableRegularFile(env, why)) return env;
+    why = "P3D_FONT names " + std::string(env) + ": " + why;
+    return "";
+  }
   const char* kDebian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  std::error_code ec;
-  if (std::filesystem::exists(kDebian, ec)) return kDebian;
+  if (isReadableRegularFile(kDebian, why)) return kDebian;
+  why.clear();
   // fontconfig's command line, when it is there (no library dependency for one lookup).
   for (const char* pattern : {"DejaVu Sans", "sans-serif"}) {
     std::string cmd = std::string("fc-match -f '%{file}' '") + pattern + "' 2>/dev/null";
@@ -248,7 +259,8 @@ std::string findDefaultFontPath() {
     size_t n = std::fread(buf, 1, sizeof buf - 1, p);
     pclose(p);
     std::string path(buf, n);
-    if (!path.empty() && std::filesystem::exists(path, ec)) return path;
+    std::string ignored;
+    if (!path.empty() && isReadableRegularFile(path, ignored)) return path;
   }
   return "";
 }
@@ -258,9 +270,12 @@ Font* defaultFont() {
   static bool tried = false;
   if (!tried) {
     tried = true;
-    std::string path = findDefaultFontPath(), error;
+    std::string why, error;
+    std::string path = findDefaultFontPath(why);
     auto f = std::make_unique<Font>();
-    if (path.empty()) {
+    if (path.empty() && !why.empty()) {
+      warnOnce("text:font", "text(): no font found: " + why + "; text is not drawn");
+    } else if (path.empty()) {
       warnOnce("text:font", "text(): no font found (install fonts-dejavu-core, or set P3D_FONT to a .ttf file); text is not drawn");
     } else if (!f->open(path, error)) {
       warnOnce("text:font", "text(): " + error + "; text is not drawn");

@@ -84,6 +84,8 @@ std::vector<uint32_t> decodeUtf8(const std::string& s);
 // The default font's file: DejaVu Sans at Debian's path, else what fontconfig's fc-match
 // names for "DejaVu Sans" / "sans-serif". Empty when none is found.
 std::string findDefaultFontPath();
+// The same; when none is found, `why` says what was wrong with the one P3D_FONT names.
+std::string findDefaultFontPath(std::string& why);
 
 // The default font, opened on first use; nullptr (and one message) when no font is found.
 Font* defaultFont();

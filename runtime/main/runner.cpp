@@ -28,11 +28,15 @@ __attribute__((weak)) void mouseDragged();
 #include "../core/event_record.h"
 #include "../core/events_file.h"
 #include "../core/input.h"
+#include "../core/java_int.h"
 #include "../core/message.h"
+#include "../core/output_file.h"
 #include "../platform/platform.h"
 #include "../render/gl_renderer.h"
+#include "guard.h"
 #include "options.h"
 #include "pacing.h"
+#include "process_setup.h"
 #include "processing.h"
 
 namespace {
@@ -57,25 +61,9 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-// Runs a sketch callback; an exception ends the sketch with a message (exit code 1).
-bool guarded(const char* what, void (*fn)(), const std::string& name) {
-  if (!fn) return true;
-  try {
-    fn();
-    return true;
-  } catch (const std::exception& e) {
-    p3d::notice(name + ": " + what + "() threw an exception: " + e.what() + "; stopping");
-  } catch (...) {
-    p3d::notice(name + ": " + what + "() threw an exception; stopping");
-  }
-  return false;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+// The run; main() (at the end) guards it.
+int runSketch(int argc, char** argv, const std::string& name) {
   using namespace p3d;
-  const std::string name = baseName(argc > 0 ? argv[0] : nullptr);
 
   Options opt;
   std::string error;
@@ -95,9 +83,12 @@ int main(int argc, char** argv) {
 
   // Backend: --backend (or P3D_BACKEND), else a window when a display works, else headless:
   // OSMesa, then EGL surfaceless. Every fallback prints one notice naming what is used.
-  std::string backend = opt.backend;
+  // A backend named explicitly is honoured or the run fails (exit 1, one message naming the
+  // flag or variable): it never falls back to another (CONTRACTS.md, "explicit backend").
+  std::string backend = opt.backend, askedBy = opt.backend.empty() ? "" : "--backend " + opt.backend;
   if (const char* env = std::getenv("P3D_BACKEND"); backend.empty() && env && *env) {
     backend = env;
+    askedBy = "P3D_BACKEND=" + backend;
     if (backend != "window" && backend != "osmesa" && backend != "egl") {
       std::fprintf(stderr, "%s: P3D_BACKEND must be window, osmesa or egl, got '%s'\n", name.c_str(), env);
       return 2;
@@ -120,6 +111,10 @@ int main(int argc, char** argv) {
   if (!headless) {
     std::string why;
     platform = createWindowPlatform(why);
+    if (!platform && !askedBy.empty()) {
+      notice(name + ": " + askedBy + ": cannot open a window: " + why + "; not falling back to another backend");
+      return 1;
+    }
     if (!platform) {
       headless = true;
       notice(name + ": " + why + "; running headless");
@@ -135,7 +130,7 @@ int main(int argc, char** argv) {
   if (headless && frames < 0) frames = events.empty() ? 60 : std::max(1L, events.back().frame);
   std::string out = opt.out;
   if (headless && out.empty()) out = name + ".png";
-  const bool outEveryFrame = out.find('#') != std::string::npos;
+  const bool outEveryFrame = isFramePattern(out);  // Processing's insertFrame rule (context.h)
 
   Context& c = ctx();
   c.sketchName = name;
@@ -155,6 +150,11 @@ int main(int argc, char** argv) {
     if (!platform && !openHeadless()) return nullptr;
     auto tryOpen = [&]() { return platform->open(w, h, name, err) && loadGl(*platform, err); };
     if (tryOpen()) return platform.get();
+    if (platform->isWindow() && !askedBy.empty()) {
+      notice(name + ": " + askedBy + ": " + err + "; not falling back to another backend");
+      err.clear();
+      return nullptr;
+    }
     if (platform->isWindow()) {
       notice(name + ": " + err + "; running headless");
       headless = true;
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
   };
   double virtualMs = 0;  // headless clock: exactly 1000/frameRate per frame
   c.millisSource = [&]() -> int {
-    return headless ? int(virtualMs) : int(msSince(gProcessStart));
+    return javaMillis(headless ? virtualMs : msSince(gProcessStart));  // wraps as Java's (int)
   };
 
   if (opt.hasMouse) setInitialMouse(opt.mouseX, opt.mouseY);
@@ -195,8 +195,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::FILE* frameLog = nullptr;
-  if (!opt.frameLog.empty() && !(frameLog = std::fopen(opt.frameLog.c_str(), "w"))) {
-    std::fprintf(stderr, "%s: --frame-log: cannot write %s\n", name.c_str(), opt.frameLog.c_str());
+  if (!opt.frameLog.empty() && !(frameLog = openOutputStream(opt.frameLog, error))) {
+    std::fprintf(stderr, "%s: --frame-log: cannot write %s: %s\n", name.c_str(), opt.frameLog.c_str(), error.c_str());
     return 1;
   }
   auto wallNs = []() {  // the system clock, as `date +%s%N` reads it
@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
 
   // Frame 0: setup().
   frameCount = 0;
-  bool failed = !guarded("setup", c.callbacks.setup, name);
+  bool failed = !guarded(name, "setup", c.callbacks.setup);
   c.openIfNeeded();
   if (!failed) c.endFrame();
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
@@ -219,8 +219,10 @@ int main(int argc, char** argv) {
   bool saveFailed = false;
   size_t nextEvent = 0;
   std::vector<InputEvent> queue;
-  std::vector<std::string> saves;
+  std::vector<size_t> saves;  // this tick's save events (indices into `events`), done after draw()
   FrameCounters lastCounters;
+  // A write of the runtime's own (--out, an events save, --record, --frame-log) that fails
+  // ends the run: one message naming the path, exit 1 (not one message per frame).
   auto saveTo = [&](const std::string& pattern) {
     std::string err;
     if (!c.save(pattern, err)) {
@@ -228,8 +230,14 @@ int main(int argc, char** argv) {
       saveFailed = true;
     }
   };
+  auto writeFailed = [&](const std::string& err) {
+    notice(name + ": " + err);
+    saveFailed = true;
+  };
 
+  long lastTick = 0;  // the last frame (of the events-file count) the loop began
   for (long tick = 1; !failed; tick++) {
+    lastTick = tick;
     Clock::time_point frameStart = Clock::now();
     queue.clear();
     if (platform) platform->poll(queue);
@@ -237,18 +245,24 @@ int main(int argc, char** argv) {
     saves.clear();
     while (nextEvent < events.size() && events[nextEvent].frame <= tick) {
       const InputEvent& e = events[nextEvent++].event;
-      if (e.type == EventType::Save) saves.push_back(e.path);
+      if (e.type == EventType::Save) saves.push_back(nextEvent - 1);
       else queue.push_back(e);
     }
     for (size_t i = 0; i < queue.size(); i++) {
       InputEvent& e = queue[i];
       // A scripted press has no position: it happens where the mouse is.
       if (i >= fromWindow && e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;
-      if (recorder.isOpen()) recorder.write(tick, e);
-      deliver(e);
+      if (recorder.isOpen() && !recorder.write(tick, e, error)) {
+        writeFailed(error);
+        break;
+      }
+      if (!guardedDeliver(name, e)) {
+        failed = true;
+        break;
+      }
       if (c.exitRequested) break;
     }
-    if (c.exitRequested || (platform && platform->closeRequested())) break;
+    if (failed || saveFailed || c.exitRequested || (platform && platform->closeRequested())) break;
 
     // Processing always runs the first draw(), even after noLoop() in setup().
     bool drawNow = c.looping || c.redrawRequested || frameCount == 0;
@@ -259,21 +273,26 @@ int main(int argc, char** argv) {
       const long long startNs = frameLog ? wallNs() : 0;
       beforeDraw();
       c.beginFrame();
-      failed = !guarded("draw", c.callbacks.draw, name);
+      failed = !guarded(name, "draw", c.callbacks.draw);
       if (failed) break;
       lastCounters = c.renderer->counters;
       c.endFrame();
       afterDraw();
       if (frameLog) {
-        std::fprintf(frameLog, "frame=%d mouseX=%d mouseY=%d start_ns=%lld end_ns=%lld\n", frameCount, ::mouseX,
-                     ::mouseY, startNs, wallNs());
-        std::fflush(frameLog);  // read while the sketch runs
+        char line[160];
+        std::snprintf(line, sizeof line, "frame=%d mouseX=%d mouseY=%d start_ns=%lld end_ns=%lld\n", frameCount,
+                      ::mouseX, ::mouseY, startNs, wallNs());
+        std::string why;
+        if (!writeChecked(frameLog, line, why)) writeFailed("--frame-log: cannot write " + opt.frameLog + ": " + why);
       }
       if (opt.stats) frameMs.push_back(msSince(t0));  // 8 bytes a frame: only when asked for
       if (startupMs < 0) startupMs = msSince(gProcessStart);
-      for (const std::string& p : saves) saveTo(p);
       if (outEveryFrame) saveTo(out);
     }
+    // After this tick's draw(), or with none (noLoop()), the picture as it stands.
+    for (size_t i = 0; i < saves.size() && !saveFailed; i++) saveTo(events[saves[i]].event.path);
+    saves.clear();
+    if (saveFailed) break;
 
     double periodMs = 1000.0 / c.targetFps;
     if (headless) {
@@ -294,22 +313,49 @@ int main(int argc, char** argv) {
     if (frames > 0 && tick >= frames) break;
   }
 
-  if (!failed && !out.empty() && !outEveryFrame) {
+  if (!failed && !saveFailed && !out.empty() && !outEveryFrame) {
     saveTo(out);
     if (!saveFailed) notice(name + ": wrote " + out);
   }
-  if (opt.stats)
-    std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
-                startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
-  if (opt.counters && c.renderer)
-    std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
-                lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
-                platform ? platform->name().c_str() : "headless (no GL context opened)",
-                c.renderer->description().c_str());
-  std::fflush(stdout);
-  recorder.close();
-  if (frameLog) std::fclose(frameLog);
+  // An events-file save the run never reached (it ended first: --frames, exit(), ESC, the
+  // window closed) is output lost: named, exit 1.
+  std::vector<size_t> unreached = saves;  // taken this tick, not done: the run stopped first
+  for (size_t i = nextEvent; i < events.size(); i++)
+    if (events[i].event.type == EventType::Save) unreached.push_back(i);
+  for (size_t i : unreached)
+    if (!failed && !saveFailed)
+      writeFailed(opt.events + ":" + std::to_string(events[i].line) + ": save " + events[i].event.path + " at frame " +
+                  std::to_string(events[i].frame) + " was not reached (the run ended at frame " +
+                  std::to_string(lastTick) + "); not written");
+  // The runtime's lines on standard output are checked like any write ("> /dev/full").
+  std::string text, why;
+  char line[512];
+  if (opt.stats) {
+    std::snprintf(line, sizeof line, "stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
+                  startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+    text += line;
+  }
+  if (opt.counters && c.renderer) {
+    std::snprintf(line, sizeof line,
+                  "counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
+                  lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
+                  platform ? platform->name().c_str() : "headless (no GL context opened)",
+                  c.renderer->description().c_str());
+    text += line;
+  }
+  if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
+  if (!recorder.close(error)) writeFailed(error);
+  if (frameLog && std::fclose(frameLog) != 0) writeFailed("--frame-log: cannot write " + opt.frameLog);
+  if (c.outputLost) saveFailed = true;  // a saveFrame() failed (its message was printed)
   c.renderer.reset();
   platform.reset();
   return (failed || saveFailed) ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  p3d::setUpProcess();  // descriptors 0-2, the signals (process_setup.h): before anything opens a file
+  const std::string name = baseName(argc > 0 ? argv[0] : nullptr);
+  return p3d::guardedMain(name, [&]() { return runSketch(argc, argv, name); });
 }

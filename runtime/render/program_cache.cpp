@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "../core/input_file.h"
+#include "../core/output_file.h"
+
 namespace p3d {
 
 namespace {
@@ -99,8 +102,15 @@ std::string ProgramCache::path(uint64_t hash) const {
 
 GLuint ProgramCache::load(const std::string& key) const {
   if (!enabled_) return 0;
-  FILE* f = std::fopen(path(fnv1a(key, kNameBasis)).c_str(), "rb");
-  if (!f) return 0;
+  // Only a regular file is read: a FIFO (or anything else) under an entry's name would block
+  // start-up or never end; it is simply not a cached program (and is replaced on store).
+  std::string why;
+  const int fd = openInputFile(path(fnv1a(key, kNameBasis)), /*allowPipe=*/false, why);
+  FILE* f = fd >= 0 ? ::fdopen(fd, "rb") : nullptr;
+  if (!f) {
+    if (fd >= 0) ::close(fd);
+    return 0;
+  }
   Header h{};
   std::vector<char> data;
   bool ok = std::fread(&h, sizeof h, 1, f) == 1 && std::memcmp(h.magic, kMagic, sizeof kMagic) == 0 &&
@@ -139,15 +149,21 @@ void ProgramCache::store(const std::string& key, GLuint program) {
   h.check = fnv1a(key, kCheckBasis);
   h.format = format;
   h.length = uint32_t(written);
-  // Under a temporary name, then renamed: a reader (another sketch starting) never sees half.
+  // All or nothing (output_file.h): a reader (another sketch starting) never sees half. A
+  // failure only means compiling next time: it is not reported.
   if (!trimmed_) trim(dir_);  // once a run, and only in one that writes (not at every start)
   trimmed_ = true;
-  const std::string final = path(fnv1a(key, kNameBasis)), tmp = final + ".tmp" + std::to_string(getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return;
-  bool ok = std::fwrite(&h, sizeof h, 1, f) == 1 && std::fwrite(data.data(), 1, size_t(written), f) == size_t(written);
-  ok = std::fclose(f) == 0 && ok;
-  if (!ok || std::rename(tmp.c_str(), final.c_str()) != 0) std::remove(tmp.c_str());
+  std::string ignored;
+  const std::string final = path(fnv1a(key, kNameBasis));
+  // Something else under the entry's name (a FIFO would be written in place, blocking for a
+  // reader) is removed first: the cache directory is ours.
+  std::error_code ec;
+  const auto type = std::filesystem::symlink_status(final, ec).type();
+  if (!ec && type != std::filesystem::file_type::regular && type != std::filesystem::file_type::directory)
+    std::filesystem::remove(final, ec);
+  writeFileWhole(final, [&](std::FILE* f, std::string&) {
+    return std::fwrite(&h, sizeof h, 1, f) == 1 && std::fwrite(data.data(), 1, size_t(written), f) == size_t(written);
+  }, ignored);
 }
 
 }  // namespace p3d
