@@ -19,8 +19,11 @@ namespace p3d {
 // vertex, walking round the polygon. What keeps it fast: only reflex or collinear vertices
 // can lie inside an ear of a simple polygon (if any vertex does, a reflex one does), and
 // those are looked up in a uniform grid over the polygon's bounds, so one ear test costs the
-// few candidates near the triangle instead of every vertex (O(n) per test, O(n^2) to O(n^3)
-// in all, was 1.3 s for a 5,000-vertex star).
+// few candidates near the triangle instead of every vertex. (The loop it replaced tested every
+// vertex and erased from a vector: 62 ms for a 5,000-vertex star and 274 ms for 10,000, where
+// this takes 2 and 9 ms; tests/bench/bench_tessellate prints the table.) The grid's rows run
+// along the polygon's longer side and empty cells are skipped 64 at a time, so a long comb's
+// long ears cost little too.
 void earClip(const std::vector<glm::dvec2>& p, double eps, std::vector<uint32_t>& out);
 
 }  // namespace p3d

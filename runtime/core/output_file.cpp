@@ -188,7 +188,7 @@ std::FILE* openOutputStream(const std::string& path, std::string& why) {
   return f;
 }
 
-bool writeFileWhole(const std::string& path, const WriteBody& body, std::string& error) {
+bool writeFileWhole(const std::string& path, const WriteBody& body, std::string& error, bool allowUnnamed) {
   std::string why, target;
   auto fail = [&](const std::string& w) {
     error = "cannot write " + path + ": " + w;
@@ -218,14 +218,14 @@ bool writeFileWhole(const std::string& path, const WriteBody& body, std::string&
   if (exists && ::access(target.c_str(), W_OK) != 0) return fail(errnoText(errno));
 
   const std::string dir = dirOf(target), base = baseOf(target);
+  sweepOnce(dir);
   int fd = -1, slot = -1;
   std::string named;  // the temporary's name, once it has one
 #ifdef O_TMPFILE
-  if (procFdWorks()) fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (allowUnnamed && procFdWorks()) fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
 #endif
   const bool unnamed = fd >= 0;
   if (!unnamed) {
-    sweepOnce(dir);
     named = temporaryName(dir, base);
     slot = registerTemporary(named);  // before it exists: a signal never misses it
     fd = ::open(named.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -256,7 +256,6 @@ bool writeFileWhole(const std::string& path, const WriteBody& body, std::string&
       std::fclose(f);  // (written and flushed already: nothing left to fail)
       return true;
     }
-    sweepOnce(dir);
     named = temporaryName(dir, base);
     slot = registerTemporary(named);
     if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, named.c_str(), AT_SYMLINK_FOLLOW) != 0) {

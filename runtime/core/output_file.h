@@ -25,7 +25,9 @@ using WriteBody = std::function<bool(std::FILE* f, std::string& why)>;
 //    (removeTemporaryFiles()), and the first write into a directory removes those of
 //    processes that no longer exist (a SIGKILL).
 // On failure returns false with error = "cannot write PATH: WHY" (WHY from errno or body).
-bool writeFileWhole(const std::string& path, const WriteBody& body, std::string& error);
+// unnamed = false always takes a named temporary (what a file system without O_TMPFILE
+// gets; the tests use it to check the signal and sweep paths).
+bool writeFileWhole(const std::string& path, const WriteBody& body, std::string& error, bool unnamed = true);
 
 // Opens a file the runtime writes piece by piece and others may read as it grows (--record,
 // --frame-log): truncated and written in place (a killed run leaves what it had written),

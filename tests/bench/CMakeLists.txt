@@ -12,3 +12,7 @@ if(OSMESA_FOUND)
   target_include_directories(bench_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_link_libraries(bench_platform PRIVATE glad ${CMAKE_DL_LIBS})
 endif()
+# endShape()'s ear clipping of large concave polygons (core/ear_clip.h): bench_tessellate.
+add_executable(bench_tessellate bench_tessellate.cpp)
+target_include_directories(bench_tessellate PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
+target_link_libraries(bench_tessellate PRIVATE p3d_core)

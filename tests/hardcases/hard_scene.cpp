@@ -23,6 +23,8 @@ void setup() {
     size(0, 0);  // -> 100x100, one message
   } else if (setupCase == "size_huge") {
     size(7400, 7400);  // 7400^2 * 20 bytes > the 1 GB budget: single-sampled
+  } else if (setupCase == "size_16k") {
+    size(16384, 16384);  // the largest: 1 GB of RGBA to read back (run under ulimit -v)
   } else if (setupCase == "size_100") {
     size(100, 100);
   } else {
@@ -148,6 +150,28 @@ void draw() {
     case '3': perspective(0, 4 / 3.0f, 10, 1000); defaultSphere(); break;
     case '4': perspective(PI / 3, 4 / 3.0f, 10, 5); defaultSphere(); break;
     case '5': ortho(0, 0, 0, 0); defaultSphere(); break;
+    // A concave polygon of 5,000 vertices (it was filled as a fan past 4,096): a star of
+    // 2,500 points, radii 60 and 20, white on black, unlit.
+    case '7':
+      background(0);
+      noLights();
+      fill(255);
+      beginShape();
+      for (int i = 0; i < 5000; i++) {
+        float a = i * PI / 2500, r = i % 2 ? 20 : 60;
+        vertex(r * std::cos(a), r * std::sin(a));
+      }
+      endShape(CLOSE);
+      break;
+    // Lights at a NaN or infinite place or colour are ignored with a message (a NaN point
+    // light used to poison the shading; a NaN ambient light to light nothing silently).
+    case '8': lights(); pointLight(255, 255, 255, NAN, 0, 100); spotLight(255, 0, 0, 0, 0, 100, 0, 0, -1, INFINITY, 2); sphere(50); break;
+    case '9': ambientLight(NAN, 100, 100); directionalLight(200, 200, 200, 0, 0, -1); sphere(50); break;
+    case '0': directionalLight(200, 200, 200, 0, 0, -1); sphere(50); break;
+    // A translation that overflows is ignored with a message: the third one brings it back.
+    case '!': translate(3e38f, 0, 0); translate(3e38f, 0, 0); translate(-3e38f, 0, 0); defaultSphere(); break;
+    // beginShape() never ended: one message over the whole run, the rest drawn.
+    case '@': beginShape(); vertex(0, 0); vertex(50, 0); vertex(0, 50); defaultSphere(); break;
     default: defaultSphere(); break;
   }
 }

@@ -54,6 +54,9 @@ run far_x 3 N; run far_z 3 O; run far_dot 3 Q; run behind 3 R
 run mirror_x 3 S; run mirror_xy 3 V; run mirror_xyz 3 W; run rot_pi 3 X
 run translate_nan 3 Y; run scale_inf 3 Z; run rotate_nan 3 6
 run camera_eye 3 1; run camera_up 3 2; run persp_fov0 3 3; run persp_far 3 4; run ortho_empty 3 5
+run star5000 2 7
+run light_nan 5 8; run ambient_nan 5 9; run ambient_none 5 0
+run translate_overflow 3 '!'; run shape_unended 5 '@'
 run size_twice 5 - size_twice
 run size_zero  5 - size_zero
 run size_100   5 - size_100
@@ -189,6 +192,19 @@ check "roughness(0.3): no message" 'quiet rough03'
 check "control: a red directionalLight with a direction changes the picture" 'differs ctl_dirlight default'
 check "control: roughness(0.05) differs from roughness(0.3)" 'differs ctl_rough rough03'
 check "control: PHONG_SPECULAR differs from PROCESSING_SPECULAR" 'differs ctl_model modelphong'
+
+# issue 21: a concave polygon past 4,096 vertices, lights and transforms past the float
+# range, a shape never ended. The star of 2,500 points (radii 60, 20) has the area of its
+# 5,000 triangles from the centre: 2500 * 60 * 20 * sin(pi / 2500) = 3769.9 pixels. White on
+# black, the picture's mean times its 30,000 pixels is the area covered (2x MSAA edges count
+# by their share); a fan over it covers the convex hull, about pi * 60^2 = 11,310.
+cover=$(convert star5000.png -colorspace gray -format "%[fx:mean*w*h]" info: 2>/dev/null)
+check "a 5,000-vertex concave star covers its area (3769.9 px within 5%; got $cover), silently" 'exits0 star5000 && awk -v c="$cover" "BEGIN { exit !(c > 3581 && c < 3958) }" && quiet star5000'
+check "pointLight(NAN position) and spotLight(INFINITY angle) ignored == lights() alone" 'same light_nan default'
+check "pointLight/spotLight non-finite: one message each" 'once light_nan "pointLight(255.000000, 255.000000, 255.000000, nan, 0.000000, 100.000000): the values must be finite numbers; ignored" && once light_nan "spotLight(255.000000, 0.000000, 0.000000, 0.000000, 0.000000, 100.000000, 0.000000, 0.000000, -1.000000, inf, 2.000000): the values must be finite numbers; ignored"'
+check "ambientLight(NAN, ...) ignored == the scene without it, one message" 'same ambient_nan ambient_none && once ambient_nan "ambientLight(nan, 100.000000, 100.000000, 0.000000, 0.000000, 0.000000): the values must be finite numbers; ignored"'
+check "translate(3e38) twice: the second overflows, ignored with one message; the third brings the sphere back" 'same translate_overflow default && once translate_overflow "): the transformation overflows the float range; ignored"'
+check "beginShape() never ended: one message over 5 frames, the rest drawn" 'same shape_unended default && once shape_unended "beginShape(): no endShape() before the end of the frame; the shape is not drawn"'
 
 # no run may leave an error behind: every run exited 0
 allzero=1

@@ -1,6 +1,7 @@
 # Unit tests: no GL, no window. The API runs against a recording renderer.
 add_executable(test_unit test_state.cpp test_mesh.cpp test_silhouette.cpp test_input.cpp test_shapes.cpp test_live.cpp
-                         test_cpu_raster.cpp test_cpu_vertex.cpp ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp
+                         test_cpu_raster.cpp test_cpu_vertex.cpp test_failures.cpp ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp
+                         ${CMAKE_SOURCE_DIR}/runtime/main/guard.cpp ${CMAKE_SOURCE_DIR}/runtime/main/process_setup.cpp
                          ${CMAKE_SOURCE_DIR}/runtime/render/cpu_raster.cpp
                          ${CMAKE_SOURCE_DIR}/runtime/render/cpu_vertex.cpp)  # (GL-free)
 target_include_directories(test_unit PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
