@@ -195,15 +195,15 @@ bool writeFileWhole(const std::string& path, const WriteBody& body, std::string&
     return false;
   };
   if (path.empty()) return fail("no file name");
-  if (!resolveLinks(path, target, why)) return fail(why);
-
   struct stat st;
-  const bool exists = ::stat(target.c_str(), &st) == 0;
+  const bool exists = ::stat(path.c_str(), &st) == 0;
   if (!exists && errno != ENOENT) return fail(errnoText(errno));
   if (exists && S_ISDIR(st.st_mode)) return fail("it is a directory");
-  if (exists && !S_ISREG(st.st_mode)) {
-    // A FIFO or a device: written in place, as the bytes go by.
-    int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+  // A FIFO or a device, or a descriptor named through /dev or /proc (/dev/stdout, which may
+  // be a pipe, a terminal or a file the shell opened): written in place, as the bytes go by.
+  const bool stream = path.compare(0, 5, "/dev/") == 0 || path.compare(0, 6, "/proc/") == 0;
+  if (exists && (!S_ISREG(st.st_mode) || stream)) {
+    int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) return fail(errnoText(errno));
     std::FILE* f = ::fdopen(fd, "wb");
     if (!f) {
@@ -215,7 +215,8 @@ bool writeFileWhole(const std::string& path, const WriteBody& body, std::string&
     return ok || fail(why);
   }
   if (exists && (st.st_mode & 0222) == 0) return fail("the file is read-only (not replaced)");
-  if (exists && ::access(target.c_str(), W_OK) != 0) return fail(errnoText(errno));
+  if (exists && ::access(path.c_str(), W_OK) != 0) return fail(errnoText(errno));
+  if (!resolveLinks(path, target, why)) return fail(why);  // the file the link names is replaced
 
   const std::string dir = dirOf(target), base = baseOf(target);
   sweepOnce(dir);

@@ -19,8 +19,9 @@ using WriteBody = std::function<bool(std::FILE* f, std::string& why)>;
 //  - A symbolic link is followed: its target is written (as open() would), the link stays.
 //  - An existing file marked read-only (no write bit) is refused, not replaced; otherwise
 //    the new file keeps the old one's permission bits.
-//  - A FIFO or a device (/dev/null, /dev/stdout, /dev/full) is written in place: renaming
-//    onto it would replace the node itself.
+//  - A FIFO or a device (/dev/null, /dev/full), or any path under /dev or /proc (/dev/stdout,
+//    also when it is a file the shell opened), is written in place: renaming onto it would
+//    replace the node itself.
 //  - Named temporaries (".NAME.p3d-tmp-PID-N") are removed on SIGINT, SIGTERM and SIGHUP
 //    (removeTemporaryFiles()), and the first write into a directory removes those of
 //    processes that no longer exist (a SIGKILL).

@@ -134,6 +134,35 @@ check "bad P3D_BACKEND exits 2 naming it" '[ $rc -eq 2 ] && grep -q "P3D_BACKEND
 err=$("$bin/emissive" --headless --backend window 2>&1 >/dev/null); rc=$?
 check "--headless with --backend window exits 2" '[ $rc -eq 2 ]'
 
+# An explicit backend is honoured or the run fails (CONTRACTS.md "explicit backend"): exit 1,
+# one message naming the flag or the variable, no fallback, no picture. Only the default
+# choice falls back (with one notice).
+err=$("$bin/emissive" --backend window --frames 1 --out bw1.png 2>&1 >/dev/null); rc=$?
+check "--backend window without a display: exit 1, one message naming the flag, no picture" '[ $rc -eq 1 ] && [ "$(wc -l <<<"$err")" -eq 1 ] && grep -qF "emissive: --backend window: cannot open a window: no display (DISPLAY is not set); not falling back to another backend" <<<"$err" && [ ! -e bw1.png ]'
+err=$(DISPLAY=:97 "$bin/emissive" --backend window --frames 1 --out bw2.png 2>&1 >/dev/null); rc=$?
+check "--backend window with DISPLAY naming no display: exit 1 naming the flag, no picture" '[ $rc -eq 1 ] && [ "$(wc -l <<<"$err")" -eq 1 ] && grep -qF -- "--backend window: cannot open a window: GLFW cannot use the display" <<<"$err" && [ ! -e bw2.png ]'
+err=$(DISPLAY=:97 P3D_BACKEND=window "$bin/emissive" --frames 1 --out bw3.png 2>&1 >/dev/null); rc=$?
+check "P3D_BACKEND=window with no such display: exit 1 naming the variable" '[ $rc -eq 1 ] && grep -qF "P3D_BACKEND=window: cannot open a window" <<<"$err" && [ ! -e bw3.png ]'
+err=$(DISPLAY=:97 "$bin/emissive" --frames 1 --out bw4.png 2>&1 >/dev/null); rc=$?
+check "no backend named, no such display: falls back headless with one notice (exit 0)" '[ $rc -eq 0 ] && [ "$(grep -c "running headless" <<<"$err")" -eq 1 ] && [ -s bw4.png ]'
+err=$(env "$egl_env" P3D_EGL_LIBRARY=/no "$bin/emissive" --backend egl --frames 1 --out be.png 2>&1 >/dev/null); rc=$?
+check "--backend egl without the library: exit 1 naming it, not OSMesa instead" '[ $rc -eq 1 ] && grep -q "EGL backend is not available" <<<"$err" && [ ! -e be.png ]'
+err=$(P3D_OSMESA_LIBRARY=/no P3D_BACKEND=osmesa "$bin/emissive" --frames 1 --out bo.png 2>&1 >/dev/null); rc=$?
+check "P3D_BACKEND=osmesa without the library: exit 1, not EGL instead" '[ $rc -eq 1 ] && grep -q "OSMesa backend is not available" <<<"$err" && [ ! -e bo.png ]'
+
+# Processing's insertFrame rule (PApplet.insertFrame) for --out, events saves and saveFrame():
+# a lone '#' is kept; otherwise the span from the first '#' to the last becomes the frame.
+mkdir -p 'run#1'
+"$bin/emissive" --headless --frames 2 --out 'run#1/x.png' 2>/dev/null; rc=$?
+check "--out 'run#1/x.png': a lone '#' is part of the name (one picture, at the end)" '[ $rc -eq 0 ] && [ -s "run#1/x.png" ] && [ "$(ls "run#1")" = x.png ]'
+"$bin/emissive" --headless --frames 2 --out 'span#x#.png' 2>/dev/null
+check "--out 'span#x#.png': the span '#x#' becomes the frame, 3 digits" '[ -s span001.png ] && [ -s span002.png ] && [ ! -e "span#x#.png" ]'
+printf '2 save lone#1.png
+2 save pair##.png
+' > hash.events
+"$bin/emissive" --headless --events hash.events 2>/dev/null; rc=$?
+check "events 'save a#1.png' keeps the lone '#', 'save pair##.png' numbers the frame" '[ $rc -eq 0 ] && [ -s "lone#1.png" ] && [ -s pair02.png ]'
+
 # a context that cannot be created: a libOSMesa that loads but fails late (tests/cli/fake_osmesa.cpp)
 if [ -n "$fake" ]; then
   for m in nocontext nocurrent noprocs oldgl; do
@@ -204,6 +233,15 @@ env "$egl_env" P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend eg
 P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
 after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}' | grep -F -x -f <(echo "$before") | sort)
 check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
+# A FIFO under an entry's name (or anything not a regular file) is not a cached program: it
+# is never opened (it would block start-up), and it is replaced by the program on store.
+rm -rf "$tmp/pc-fifo" && mkdir -p "$tmp/pc-fifo"
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-fifo "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-fifo1.png 2>/dev/null
+for f in "$tmp/pc-fifo"/*.bin; do rm "$f"; mkfifo "$f"; done
+start=$(date +%s%N)
+P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-fifo timeout 20 "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-fifo2.png 2>/dev/null; rc=$?
+secs=$(( ($(date +%s%N) - start) / 1000000000 ))
+check "program cache: FIFOs under the entries' names: no hang ($secs s), same picture, entries regular again" '[ $rc -eq 0 ] && cmp -s pc-fifo1.png pc-fifo2.png && [ -z "$(find "$tmp/pc-fifo" -name "*.bin" ! -type f)" ] && [ "$(find "$tmp/pc-fifo" -name "*.bin" -type f | wc -l)" -ge 2 ]'
 mkdir -p "$tmp/pc-full"
 (cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
 P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?

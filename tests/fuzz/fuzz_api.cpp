@@ -3,7 +3,10 @@
 // extensions, frame boundaries) with adversarial arguments (0, -0, +-1e30, NaN, +-Inf,
 // denormals, INT_MAX, negative ints), run against a renderer that checks every DrawCall:
 //   material colours finite and in [0,1], shininess finite and >= 0, light colours finite and
-//   in [0,1], light normals finite, 0 <= lights.count <= 8, a mesh with vertices.
+//   in [0,1], light normals finite, 0 <= lights.count <= 8, a mesh with vertices; and after
+//   every call the modelview and every declared light's position are finite (a call that
+//   would make them NaN or infinite, even from finite arguments that overflow, is ignored
+//   with a message), and a concave polygon's triangles cover exactly its area.
 // abort() on a violation.
 #include <cfloat>
 #include <climits>
@@ -20,6 +23,7 @@
 #include "core/context.h"
 #include "core/input.h"
 #include "core/message.h"
+#include "core/tessellate.h"
 #include "processing.h"
 #include "fuzz_quiet.h"
 
@@ -155,7 +159,43 @@ void freshSketch(int w, int h) {
   p3d::ctx().beginFrame();
 }
 
+// After every call: what a later call would be poisoned by stays finite.
+void checkState() {
+  const p3d::State& s = p3d::ctx().state;
+  for (int c = 0; c < 4; c++)
+    for (int r = 0; r < 4; r++)
+      if (!std::isfinite(s.modelview[c][r])) violation("modelview", std::to_string(s.modelview[c][r]));
+  for (int i = 0; i < s.lights.count; i++)
+    for (int k = 0; k < 4; k++)
+      if (!std::isfinite(s.lights.light[i].position[k])) violation("light position", std::to_string(i));
+}
+
+// A star of `points` points (radii r and r * inner), drawn as one concave POLYGON; its
+// triangulation must cover the star's area, points * R * r sin(pi / points) (2 * points
+// triangles from the centre), as the fan past 4,096 vertices did not.
+void starPolygon(int points, float radius, float inner) {
+  std::vector<glm::vec3> p;
+  beginShape();
+  for (int i = 0; i < 2 * points; i++) {
+    float a = i * PI / points, r = i % 2 ? radius * inner : radius;
+    p.push_back({r * std::cos(a), r * std::sin(a), 0});
+    vertex(p.back().x, p.back().y);
+  }
+  endShape(CLOSE);
+  if (!(radius >= 1 && radius <= 1e6f && inner >= 0.05f && inner <= 0.95f)) return;
+  double sum = 0;
+  std::vector<uint32_t> t = p3d::triangulatePolygon(p);
+  for (size_t i = 0; i + 2 < t.size(); i += 3) {
+    const glm::dvec3 a(p[t[i]]), b(p[t[i + 1]]), c(p[t[i + 2]]);
+    sum += std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2;
+  }
+  const double R = radius, expected = points * R * (R * double(inner)) * std::sin(M_PI / points);
+  if (std::fabs(sum - expected) > 1e-3 * expected)
+    violation("star triangulation area", std::to_string(sum) + " for " + std::to_string(expected));
+}
+
 constexpr int kMaxCalls = 1000;
+constexpr int kMaxBigPolygons = 2;  // star polygons of up to 12,000 vertices per input
 constexpr int kMaxBigSpheres = 1;  // draws at a detail above 200 per input (slow, not wrong)
 
 }  // namespace
@@ -174,12 +214,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t len) {
     h = a.i();
   }
   freshSketch(w, h);
-  int bigSpheres = 0;
+  int bigSpheres = 0, bigPolygons = 0;
   for (int n = 0; n < kMaxCalls && fdp.remaining_bytes() > 0; n++) {
     // 0..63 are the original operations (the seed corpus was written for them; one byte
     // each, so they keep their meaning); 64..79 were added with shapes, text and
-    // sphereDetailAuto(). 63 stays the default case.
-    switch (fdp.ConsumeIntegralInRange<int>(0, 79)) {
+    // sphereDetailAuto(), 80 with the star polygons past 4,096 vertices. 63 stays the
+    // default case.
+    switch (fdp.ConsumeIntegralInRange<int>(0, 80)) {
       case 0: size(a.i(), a.i(), P3D); break;
       case 1: background(a.f()); break;
       case 2: background(a.f(), a.f(), a.f(), a.f()); break;
@@ -272,12 +313,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t len) {
       case 77: textSize(a.f()); break;
       case 78: text(fdp.ConsumeBool() ? std::string("Ag\n1") : std::string(), a.f(), a.f(), a.f()); break;
       case 79: if (fdp.ConsumeBool()) sphereDetailAuto(); else sphereDetailAuto(a.f()); break;
+      case 80: {  // a star polygon, now and then past 4,096 vertices
+        int points = fdp.ConsumeIntegralInRange<int>(2, 64);
+        if (fdp.ConsumeBool() && ++bigPolygons <= kMaxBigPolygons) points = fdp.ConsumeIntegralInRange<int>(2000, 6000);
+        float radius = fdp.ConsumeBool() ? a.f() : fdp.ConsumeFloatingPointInRange<float>(1, 200);
+        starPolygon(points, radius, fdp.ConsumeFloatingPointInRange<float>(0.05f, 0.95f));
+        break;
+      }
       default: {  // a lit sphere and box with whatever state the sequence left
         sphere(50);
         box(20);
         break;
       }
     }
+    checkState();
   }
   p3d::ctx().endFrame();
   return 0;

@@ -1,10 +1,14 @@
 // fuzz_events.cpp - libFuzzer target: arbitrary bytes as an --events file (p3d::parseEvents).
 //
 // Invariants (abort() on a violation):
-//   success: frames in 0..kMaxEventFrame and non-decreasing, line numbers non-decreasing and
-//            within the text, every event of a known type with valid fields (button, key,
-//            mouse position equal to the numbers written on its line, save path non-empty);
+//   success: the text is UTF-8 with no NUL byte and no byte-order mark; frames in
+//            0..kMaxEventFrame and non-decreasing, line numbers non-decreasing and within the
+//            text, every event of a known type with valid fields (button, key: ASCII with its
+//            VK code or U+00A0..U+FFFD with keyCode 0, mouse position equal to the numbers
+//            written on its line, save path non-empty); every key event written back by
+//            --record (EventRecorder::format) parses again to the same key and keyCode;
 //   failure: error non-empty, "<name>:<line>: <what>" with a line number within the text;
+//            a frame or mouse number made of digits only is refused naming its range;
 //   parsing the same text twice gives the same result.
 #include <cstdint>
 #include <cstdio>
@@ -13,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "core/event_record.h"
 #include "core/events_file.h"
+#include "core/utf8.h"
 #include "processing.h"
 #include "fuzz_quiet.h"
 
@@ -36,6 +42,7 @@ std::vector<std::string> wordsOfLine(const std::string& text, int lineNo) {
   std::string raw;
   for (int i = 0; i < lineNo && std::getline(in, raw); i++) {
   }
+  if (!raw.empty() && raw.back() == '\r') raw.pop_back();
   if (size_t hash = raw.find('#'); hash != std::string::npos)
     if (hash == 0 || raw[hash - 1] == ' ' || raw[hash - 1] == '\t') raw.resize(hash);
   std::istringstream words(raw);
@@ -60,6 +67,7 @@ bool validKey(int key, int keyCode) {
            keyCode == SHIFT || keyCode == CONTROL || keyCode == ALT;
   if (key == ENTER || key == ESC || key == TAB || key == BACKSPACE || key == DELETE || key == ' ')
     return keyCode == key;
+  if (key >= 0xA0 && key <= 0xFFFD) return keyCode == 0;  // one character beyond ASCII
   return key > 32 && key < 127 && keyCode > 32 && keyCode < 127;
 }
 
@@ -78,6 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int lines = countLines(text);
 
   if (ok) {
+    if (text.find('\0') != std::string::npos) violation("accepted a NUL byte", "");
+    if (p3d::firstInvalidUtf8(text) != std::string::npos) violation("accepted bytes that are not UTF-8", "");
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) violation("accepted a byte-order mark", "");
     long lastFrame = 0;
     int lastLine = 0;
     for (const p3d::ScheduledEvent& se : out) {
@@ -112,6 +123,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         case p3d::EventType::KeyUp:
           if (!validKey(e.key, e.keyCode))
             violation("bad key", at + " key " + std::to_string(e.key) + " code " + std::to_string(e.keyCode));
+          {  // --record writes it back as a line that replays the same key
+            const std::string line = p3d::EventRecorder::format(e, 0, 0);
+            std::vector<p3d::ScheduledEvent> back;
+            std::string err;
+            if (line.rfind("#", 0) != 0 && line.find('#') == std::string::npos &&
+                (!p3d::parseEvents("1 " + line + "\n", "record", back, err) || back.size() != 1 ||
+                 back[0].event.key != e.key || back[0].event.keyCode != e.keyCode))
+              violation("a recorded key does not replay", at + ": '" + line + "' " + err);
+          }
           break;
         case p3d::EventType::Save:
           if (e.path.empty()) violation("save without a path", at);
@@ -134,6 +154,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (digits == 0 || error.compare(i, 2, ": ") != 0) violation("error has no line number", error);
     if (line < 1 || line > lines) violation("error line number outside the text", error);
     if (error.size() <= i + 2) violation("error says nothing after the line number", error);
+    // A number of digits only (whatever its size) is refused by its range, not as "not a number".
+    std::vector<std::string> w = wordsOfLine(text, int(line));
+    if (!w.empty() && error.find("expected a frame number") != std::string::npos && p3d::looksLikeWholeNumber(w[0]))
+      violation("a whole number called not a frame number", error);
   }
 
   // Deterministic: the same text parses the same way again.

@@ -91,6 +91,10 @@ timeout 20 cat out.fifo > copy.png &
 "$exe" --headless --frames 1 --out out.fifo 2>/dev/null; rc=$?
 wait
 check "[F4] --out onto a FIFO: written through it, still a FIFO" '[ $rc -eq 0 ] && [ -p out.fifo ] && png_ok copy.png'
+"$exe" --headless --frames 1 --out /dev/stdout 2>/dev/null | cat > piped.png; rc=${PIPESTATUS[0]}
+check "[F4] --out /dev/stdout into a pipe: the PNG comes through" '[ $rc -eq 0 ] && png_ok piped.png'
+"$exe" --headless --frames 1 --out /dev/stdout > redirected.png 2>/dev/null; rc=$?
+check "[F4] --out /dev/stdout redirected to a file: written in place, /dev/stdout still a link" '[ $rc -eq 0 ] && png_ok redirected.png && [ -L /dev/stdout ]'
 cd ..
 
 # ---- [F5] every other write the runtime makes is checked ------------------------------------------
