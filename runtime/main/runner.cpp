@@ -19,8 +19,9 @@ __attribute__((weak)) void mouseDragged();
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
-#include <exception>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -322,30 +323,32 @@ int runSketch(int argc, char** argv, const std::string& name) {
   std::vector<size_t> unreached = saves;  // taken this tick, not done: the run stopped first
   for (size_t i = nextEvent; i < events.size(); i++)
     if (events[i].event.type == EventType::Save) unreached.push_back(i);
-  for (size_t i : unreached)
-    if (!failed && !saveFailed)
-      writeFailed(opt.events + ":" + std::to_string(events[i].line) + ": save " + events[i].event.path + " at frame " +
-                  std::to_string(events[i].frame) + " was not reached (the run ended at frame " +
-                  std::to_string(lastTick) + "); not written");
+  if (!unreached.empty() && !failed && !saveFailed) {
+    const ScheduledEvent& first = events[unreached[0]];
+    writeFailed(opt.events + ":" + std::to_string(first.line) + ": save " + first.event.path + " at frame " +
+                std::to_string(first.frame) + " was not reached (the run ended at frame " + std::to_string(lastTick) +
+                "); not written" +
+                (unreached.size() > 1 ? " (nor " + std::to_string(unreached.size() - 1) + " later saves)" : ""));
+  }
   // The runtime's lines on standard output are checked like any write ("> /dev/full").
   std::string text, why;
-  char line[512];
-  if (opt.stats) {
-    std::snprintf(line, sizeof line, "stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
-                  startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+  auto addLine = [&text](const char* format, auto... args) {
+    int n = std::snprintf(nullptr, 0, format, args...);
+    std::string line(size_t(n > 0 ? n : 0), '\0');
+    std::snprintf(line.data(), line.size() + 1, format, args...);
     text += line;
-  }
-  if (opt.counters && c.renderer) {
-    std::snprintf(line, sizeof line,
-                  "counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
-                  lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
-                  platform ? platform->name().c_str() : "headless (no GL context opened)",
-                  c.renderer->description().c_str());
-    text += line;
-  }
+  };
+  if (opt.stats)
+    addLine("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
+            startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+  if (opt.counters && c.renderer)
+    addLine("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
+            lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
+            platform ? platform->name().c_str() : "headless (no GL context opened)", c.renderer->description().c_str());
   if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
   if (!recorder.close(error)) writeFailed(error);
-  if (frameLog && std::fclose(frameLog) != 0) writeFailed("--frame-log: cannot write " + opt.frameLog);
+  if (frameLog && std::fclose(frameLog) != 0)
+    writeFailed("--frame-log: cannot write " + opt.frameLog + ": " + std::strerror(errno));
   if (c.outputLost) saveFailed = true;  // a saveFrame() failed (its message was printed)
   c.renderer.reset();
   platform.reset();

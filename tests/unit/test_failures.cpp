@@ -155,12 +155,20 @@ TEST(OutputFile, RefusesReadOnlyAndDirectoriesFollowsLinksAndNamesTheCause) {
 }
 
 TEST(OutputFile, PngToAFullDeviceIsOneMessageWithTheCause) {
-  Image img;
-  img.width = img.height = 64;
-  img.rgba.assign(64 * 64 * 4, 200);
+  // Noise does not compress: the stream passes stdio's buffer while libpng writes rows, so the
+  // write fails inside libpng and its error handler longjmps out (under ASan: nothing leaks,
+  // no destructor is skipped). A flat picture fails at the final flush instead.
+  for (bool noise : {true, false}) {
+    Image img;
+    img.width = img.height = 64;
+    img.rgba.resize(64 * 64 * 4);
+    uint32_t x = 12345;
+    for (uint8_t& v : img.rgba) v = noise ? uint8_t((x = x * 1664525u + 1013904223u) >> 24) : 200;
+    std::string err;
+    EXPECT_FALSE(writePng("/dev/full", img, err));
+    EXPECT_EQ(err, "cannot write /dev/full: No space left on device") << "noise " << noise;
+  }
   std::string err;
-  EXPECT_FALSE(writePng("/dev/full", img, err));  // (under ASan: libpng's error path leaks nothing)
-  EXPECT_EQ(err, "cannot write /dev/full: No space left on device");
   Image empty;
   EXPECT_FALSE(writePng("/dev/null", empty, err));
   EXPECT_TRUE(contains(err, "no pixels")) << err;
