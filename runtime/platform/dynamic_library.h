@@ -4,8 +4,11 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include <string>
+
+#include "../core/input_file.h"
 
 namespace p3d {
 
@@ -19,6 +22,11 @@ class DynamicLibrary {
     const char* forced = std::getenv(override);
     std::initializer_list<const char*> only = {forced};
     for (const char* n : (forced && *forced) ? only : names) {
+      // A path is checked first (input_file.h): dlopen() of a FIFO would block for ever.
+      if (std::string why; std::strchr(n, '/') && !isReadableRegularFile(n, why)) {
+        tried += std::string(tried.empty() ? "" : ", ") + n + " (" + why + ")";
+        continue;
+      }
       handle_ = dlopen(n, RTLD_NOW | RTLD_LOCAL);
       if (handle_) return true;
       tried += std::string(tried.empty() ? "" : ", ") + n;

@@ -139,6 +139,9 @@ fi
 check "[F7] --events from a pipe: streamed, replayed (exit 0, its save written)" '[ $rc -eq 0 ] && png_ok piped.png'
 "$exe" --headless --frames 1 --events /dev/null --out f7.png 2>err; rc=$?
 check "[F7] --events /dev/null: no events (exit 0)" '[ $rc -eq 0 ]'
+mkfifo lib.fifo
+P3D_OSMESA_LIBRARY=$tmp/lib.fifo timeout 20 "$exe" --backend osmesa --frames 1 --out f7.png 2>err; rc=$?
+check "[F7] P3D_OSMESA_LIBRARY naming a FIFO: never opened (no hang), exit 1 with the reason" '[ $rc -eq 1 ] && says err "cannot load $tmp/lib.fifo (it is a FIFO (a pipe), not a regular file)"'
 mkfifo font.fifo
 ln -s loop2 "$tmp/loop1"; ln -s loop1 "$tmp/loop2"
 for font in "$(printf 'x%.0s' $(seq 1 300))" "$tmp/font.fifo" "$tmp/loop1"; do
