@@ -7,4 +7,4 @@ endforeach()
 add_library(fake_osmesa SHARED fake_osmesa.cpp)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                           $<TARGET_FILE:fake_osmesa>)
-set_tests_properties(cli PROPERTIES TIMEOUT 120)
+set_tests_properties(cli PROPERTIES TIMEOUT 300)  # (under ASan on a loaded 2-core machine: 30 s alone, 120+ beside hardcases)
