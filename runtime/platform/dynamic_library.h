@@ -2,6 +2,7 @@
 // backend whose library is missing is a message, not a loader error before main().
 #pragma once
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -22,8 +23,9 @@ class DynamicLibrary {
     const char* forced = std::getenv(override);
     std::initializer_list<const char*> only = {forced};
     for (const char* n : (forced && *forced) ? only : names) {
-      // A path is checked first (input_file.h): dlopen() of a FIFO would block for ever.
-      if (std::string why; std::strchr(n, '/') && !isReadableRegularFile(n, why)) {
+      // A path that exists is checked first (input_file.h): dlopen() of a FIFO would block
+      // for ever. (A missing one is dlopen's "cannot load", as before.)
+      if (std::string why; std::strchr(n, '/') && ::access(n, F_OK) == 0 && !isReadableRegularFile(n, why)) {
         tried += std::string(tried.empty() ? "" : ", ") + n + " (" + why + ")";
         continue;
       }
