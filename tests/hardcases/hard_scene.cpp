@@ -23,6 +23,8 @@ void setup() {
     size(0, 0);  // -> 100x100, one message
   } else if (setupCase == "size_huge") {
     size(7400, 7400);  // 7400^2 * 20 bytes > the 1 GB budget: single-sampled
+  } else if (setupCase == "size_16k") {
+    size(16384, 16384);  // the largest: 1 GB of RGBA to read back (run under ulimit -v)
   } else if (setupCase == "size_100") {
     size(100, 100);
   } else {
@@ -98,14 +100,14 @@ void draw() {
       sphere(50);
       break;
     // fill out of range clamps, NaN -> 0
-    // (float levels: clamped silently. Whole numbers follow colorCalc(int)'s rule: cases 7, 8.)
+    // (float levels: clamped silently. Whole numbers follow colorCalc(int)'s rule: cases _ and :.)
     case 't': lights(); fill(-50.0f); sphere(50); break;
     case 'u': lights(); fill(0); sphere(50); break;
     case 'v': lights(); fill(300.0f); sphere(50); break;
     case 'w': lights(); fill(255); sphere(50); break;
     case 'x': lights(); fill(NAN); sphere(50); break;
-    case '7': lights(); fill(300); sphere(50); break;  // 0x0000012C: alpha 0, nothing drawn
-    case '8': lights(); fill(-50); sphere(50); break;  // 0xFFFFFFCE: opaque, near white
+    case '_': lights(); fill(300); sphere(50); break;  // 0x0000012C: alpha 0, nothing drawn
+    case ':': lights(); fill(-50); sphere(50); break;  // 0xFFFFFFCE: opaque, near white
     // shininess 0 (pow(0,0) = 1), 1, negative, negative from map(mouseX)
     case 'y': specularLights(); shininess(0); sphere(50); break;
     case 'A': specularLights(); shininess(1); sphere(50); break;
@@ -151,11 +153,33 @@ void draw() {
     case '3': perspective(0, 4 / 3.0f, 10, 1000); defaultSphere(); break;
     case '4': perspective(PI / 3, 4 / 3.0f, 10, 5); defaultSphere(); break;
     case '5': ortho(0, 0, 0, 0); defaultSphere(); break;
+    // A concave polygon of 5,000 vertices (it was filled as a fan past 4,096): a star of
+    // 2,500 points, radii 60 and 20, white on black, unlit.
+    case '7':
+      background(0);
+      noLights();
+      fill(255);
+      beginShape();
+      for (int i = 0; i < 5000; i++) {
+        float a = i * PI / 2500, r = i % 2 ? 20 : 60;
+        vertex(r * std::cos(a), r * std::sin(a));
+      }
+      endShape(CLOSE);
+      break;
+    // Lights at a NaN or infinite place or colour are ignored with a message (a NaN point
+    // light used to poison the shading; a NaN ambient light to light nothing silently).
+    case '8': lights(); pointLight(255, 255, 255, NAN, 0, 100); spotLight(255, 0, 0, 0, 0, 100, 0, 0, -1, INFINITY, 2); sphere(50); break;
+    case '9': ambientLight(NAN, 100, 100); directionalLight(200, 200, 200, 0, 0, -1); sphere(50); break;
+    case '0': directionalLight(200, 200, 200, 0, 0, -1); sphere(50); break;
+    // A translation that overflows is ignored with a message: the third one brings it back.
+    case '!': translate(3e38f, 0, 0); translate(3e38f, 0, 0); translate(-3e38f, 0, 0); defaultSphere(); break;
+    // beginShape() never ended: one message over the whole run, the rest drawn.
+    case '@': beginShape(); vertex(0, 0); vertex(50, 0); vertex(0, 50); defaultSphere(); break;
     // issue 18's calls (2D primitives, colorMode, noise): one message each, the sketch goes on
-    case '9': colorMode(RGB, 0); defaultSphere(); break;             // ignored: as the default
-    case '0': ellipse(0, 0, -80, -60); break;                        // == ellipse(0, 0, 80, 60)
-    case '!': ellipse(0, 0, 80, 60); break;
-    case '@': rect(NAN, 0, 50, 50); break;                           // not drawn
+    case '.': colorMode(RGB, 0); defaultSphere(); break;             // ignored: as the default
+    case ',': ellipse(0, 0, -80, -60); break;                        // == ellipse(0, 0, 80, 60)
+    case '/': ellipse(0, 0, 80, 60); break;
+    case '~': rect(NAN, 0, 50, 50); break;                           // not drawn
     case '%': rect(-40, -30, 80, 60, -10); break;                    // == square corners
     case '&': rect(-40, -30, 80, 60); break;
     case '(': arc(0, 0, 100, 100, -1e30f, 0); break;                 // no endless loop
