@@ -34,13 +34,9 @@ CPP
 if compile "$tmp/literal.cpp"; then ok "a literal port with mousePressed/keyPressed/frameRate as variables and callbacks compiles with -Werror"
 else bad "the literal port does not compile: $(head -c 600 "$tmp/out")"; fi
 
-# form | the sketch line | what the error must say
-while IFS='|' read -r form line want; do
-  printf '#include "processing.h"\nvoid draw() {}\n%s\n' "$line" >"$tmp/form.cpp"
-  if compile "$tmp/form.cpp"; then bad "$form compiles, but the runtime would never call it"
-  elif grep -qF "$want" "$tmp/out"; then ok "$form fails to build, saying: $want"
-  else bad "$form fails without saying '$want': $(head -c 600 "$tmp/out")"; fi
-done <<'FORMS'
+# Every unavailable form in one file (the compiler reports each redefinition): one build, and
+# each form must fail with its own line saying what to write.
+forms='form | the sketch line | what the error must say
 mousePressed(MouseEvent)|void mousePressed(MouseEvent e) { }|write void mousePressed() { ... }
 mouseReleased(MouseEvent)|void mouseReleased(MouseEvent e) { }|write void mouseReleased() { ... }
 mouseClicked(MouseEvent)|void mouseClicked(MouseEvent e) { }|write void mouseClicked() { ... }
@@ -48,7 +44,16 @@ mouseDragged(MouseEvent)|void mouseDragged(MouseEvent e) { }|write void mouseDra
 mouseMoved(MouseEvent)|void mouseMoved(MouseEvent e) { }|write void mouseMoved() { ... }
 keyPressed(KeyEvent)|void keyPressed(KeyEvent e) { }|write void keyPressed() { ... }
 keyReleased(KeyEvent)|void keyReleased(KeyEvent e) { }|write void keyReleased() { ... }
-keyTyped(KeyEvent)|void keyTyped(KeyEvent e) { }|write void keyTyped() { ... }
-FORMS
+keyTyped(KeyEvent)|void keyTyped(KeyEvent e) { }|write void keyTyped() { ... }'
+{ printf '#include "processing.h"\nvoid draw() {}\n'; tail -n +2 <<<"$forms" | cut -d'|' -f2; } >"$tmp/forms.cpp"
+if compile "$tmp/forms.cpp"; then bad "the unavailable callback forms compile, but the runtime would never call them"
+else
+  while IFS='|' read -r form line want; do
+    n=$(grep -n -F "$line" "$tmp/forms.cpp" | cut -d: -f1)
+    # the error at the sketch's line n, and the note quoting processing.h's line that says what to write
+    if grep -q "forms.cpp:$n:" "$tmp/out" && grep -qF "$want" "$tmp/out"; then ok "$form fails to build, saying: $want"
+    else bad "$form: no error at line $n saying '$want': $(head -c 600 "$tmp/out")"; fi
+  done < <(tail -n +2 <<<"$forms")
+fi
 echo "passed $passes, failed $fails"
 [ "$fails" -eq 0 ]
