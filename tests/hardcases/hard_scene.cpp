@@ -100,11 +100,14 @@ void draw() {
       sphere(50);
       break;
     // fill out of range clamps, NaN -> 0
-    case 't': lights(); fill(-50); sphere(50); break;
+    // (float levels: clamped silently. Whole numbers follow colorCalc(int)'s rule: cases _ and :.)
+    case 't': lights(); fill(-50.0f); sphere(50); break;
     case 'u': lights(); fill(0); sphere(50); break;
-    case 'v': lights(); fill(300); sphere(50); break;
+    case 'v': lights(); fill(300.0f); sphere(50); break;
     case 'w': lights(); fill(255); sphere(50); break;
     case 'x': lights(); fill(NAN); sphere(50); break;
+    case '_': lights(); fill(300); sphere(50); break;  // 0x0000012C: alpha 0, nothing drawn
+    case ':': lights(); fill(-50); sphere(50); break;  // 0xFFFFFFCE: opaque, near white
     // shininess 0 (pow(0,0) = 1), 1, negative, negative from map(mouseX)
     case 'y': specularLights(); shininess(0); sphere(50); break;
     case 'A': specularLights(); shininess(1); sphere(50); break;
@@ -172,6 +175,17 @@ void draw() {
     case '!': translate(3e38f, 0, 0); translate(3e38f, 0, 0); translate(-3e38f, 0, 0); defaultSphere(); break;
     // beginShape() never ended: one message over the whole run, the rest drawn.
     case '@': beginShape(); vertex(0, 0); vertex(50, 0); vertex(0, 50); defaultSphere(); break;
+    // issue 18's calls (2D primitives, colorMode, noise): one message each, the sketch goes on
+    case '.': colorMode(RGB, 0); defaultSphere(); break;             // ignored: as the default
+    case ',': ellipse(0, 0, -80, -60); break;                        // == ellipse(0, 0, 80, 60)
+    case '/': ellipse(0, 0, 80, 60); break;
+    case '~': rect(NAN, 0, 50, 50); break;                           // not drawn
+    case '%': rect(-40, -30, 80, 60, -10); break;                    // == square corners
+    case '&': rect(-40, -30, 80, 60); break;
+    case '(': arc(0, 0, 100, 100, -1e30f, 0); break;                 // no endless loop
+    case ')': noiseDetail(1 << 30); rect(-40, -30, 80, 60 * noise(frameCount)); break;
+    case '+': bezierDetail(-5); bezier(-60, -40, 60, -40, 60, 40, -60, 40); break;  // detail 1
+    case '=': bezierDetail(1); bezier(-60, -40, 60, -40, 60, 40, -60, 40); break;
     default: defaultSphere(); break;
   }
 }
