@@ -4,6 +4,7 @@
 // (PGraphicsOpenGL.lightPosition / lightNormal); lightFalloff() and lightSpecular() only set
 // the values that lights created afterwards copy. All lights are dropped at each frame start.
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "../core/context.h"
@@ -41,7 +42,29 @@ glm::vec3 eyeDirection(const char* call, float nx, float ny, float nz) {
   return d / len;
 }
 
+// A NaN or infinite colour, position or direction would light nothing silently (a NaN
+// channel clamps to 0: a NaN ambientLight turned the sphere black) or poison the shading:
+// the call is ignored with one message, as transform calls are (transform.cpp).
+bool finiteLightArgs(const char* call, std::initializer_list<float> v) {
+  for (float f : v)
+    if (!std::isfinite(f)) {
+      std::string a;
+      for (float x : v) a += (a.empty() ? "" : ", ") + std::to_string(x);
+      p3d::warnOnce(std::string(call) + ":nonfinite",
+                    std::string(call) + "(" + a + "): the values must be finite numbers; ignored");
+      return false;
+    }
+  return true;
+}
+
 void add(const char* call, Light l) {
+  // Finite arguments can still overflow in eye space (a position of 3e38 under a scale).
+  const glm::vec4& p = l.position;
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w))) {
+    p3d::warnOnce(std::string(call) + ":overflow",
+                  std::string(call) + "(): the position is past the float range once transformed; ignored");
+    return;
+  }
   if (!ctx().state.addLight(l))
     p3d::warnOnce("lights:max", std::string(call) + "(): can only create 8 lights; this one and "
                                     "any further lights in this frame are ignored");
@@ -70,6 +93,7 @@ void noLights() {
 
 void ambientLight(float v1, float v2, float v3) { ambientLight(v1, v2, v3, 0, 0, 0); }
 void ambientLight(float v1, float v2, float v3, float x, float y, float z) {
+  if (!finiteLightArgs("ambientLight", {v1, v2, v3, x, y, z})) return;
   Light l;
   l.kind = LightKind::Ambient;
   l.ambient = lightRgb("ambientLight", v1, v2, v3);
@@ -79,6 +103,7 @@ void ambientLight(float v1, float v2, float v3, float x, float y, float z) {
 }
 
 void directionalLight(float v1, float v2, float v3, float nx, float ny, float nz) {
+  if (!finiteLightArgs("directionalLight", {v1, v2, v3, nx, ny, nz})) return;
   Light l;
   l.kind = LightKind::Directional;
   l.diffuse = lightRgb("directionalLight", v1, v2, v3);
@@ -90,6 +115,7 @@ void directionalLight(float v1, float v2, float v3, float nx, float ny, float nz
 }
 
 void pointLight(float v1, float v2, float v3, float x, float y, float z) {
+  if (!finiteLightArgs("pointLight", {v1, v2, v3, x, y, z})) return;
   Light l;
   l.kind = LightKind::Point;
   l.diffuse = lightRgb("pointLight", v1, v2, v3);
@@ -101,6 +127,7 @@ void pointLight(float v1, float v2, float v3, float x, float y, float z) {
 
 void spotLight(float v1, float v2, float v3, float x, float y, float z, float nx, float ny, float nz,
                float angle, float concentration) {
+  if (!finiteLightArgs("spotLight", {v1, v2, v3, x, y, z, nx, ny, nz, angle, concentration})) return;
   Light l;
   l.kind = LightKind::Spot;
   l.diffuse = lightRgb("spotLight", v1, v2, v3);
@@ -129,5 +156,5 @@ void lightFalloff(float constant, float linear, float quadratic) {
 
 void lightSpecular(float gray) { lightSpecular(gray, gray, gray); }
 void lightSpecular(float v1, float v2, float v3) {
-  ctx().state.currentLightSpecular = lightRgb("lightSpecular", v1, v2, v3);
+  if (finiteLightArgs("lightSpecular", {v1, v2, v3})) ctx().state.currentLightSpecular = lightRgb("lightSpecular", v1, v2, v3);
 }

@@ -36,6 +36,7 @@ class Context {
   bool frameBegun = false;
   bool firstFrame = true;  // the setup() frame clears to the background colour
   bool looping = true, redrawRequested = false, exitRequested = false;
+  bool outputLost = false;  // a saveFrame() failed (its message printed): the run exits 1
   int requestedSamples = 2;  // Processing's smooth(): 2x MSAA
   // Processing's way, for the benchmark (environment P3D_PLAIN): "1" turns both off,
   // "shader" only the shader specialisation (one shader with every term of every light and a
@@ -50,20 +51,30 @@ class Context {
   std::vector<uint32_t> pixelBuffer;
   bool pixelsLoaded = false, pixelsModified = false;
   void loadPixels();         // the picture into pixelBuffer (if not loaded)
+  // The depth-sort batch: its uniforms (modelview identity) and its geometry.
+  DrawCall sortCall;
+  std::shared_ptr<ImmediateGeometry> sortBatch;
   void writeModifiedPixels();  // pixelBuffer onto the canvas (if modified)
 
   float targetFps = 60;
   double frameTimeAvg = 1.0 / 60;      // EMA of frame time (frameRate() = 1 / this)
   std::function<int()> millisSource;  // virtual clock headless, wall clock in a window
 
-  // The renderer, opening the surface (default 100x100) and beginning the frame if needed.
+  // The renderer, opening the surface (default 100x100) and beginning the frame if needed;
+  // what set() changed and the shapes held for depth sorting go to it first.
   Renderer& gfx();
+  // Every shape's DrawCall: to the renderer now, or, under hint(ENABLE_DEPTH_SORT), into one
+  // batch in eye space that flushSorted() sorts back to front and draws (core/depth_sort.h)
+  // before anything else reaches the renderer, as P3D's flush does.
+  void draw(const DrawCall& dc);
+  void flushSorted();
   bool hasSurface() const { return renderer != nullptr; }
   void openIfNeeded();
   void beginFrame();  // Processing's beginDraw
   void endFrame();    // Processing's endDraw
   // Writes the current picture to a PNG (#### replaced by frameCount). On failure returns
-  // false and sets `error` (it prints nothing).
+  // false and sets `error` (it prints nothing), also when the memory for the read-back runs
+  // out.
   bool save(const std::string& pattern, std::string& error);
 
   void reset();  // back to a fresh sketch (tests)
@@ -71,7 +82,10 @@ class Context {
 
 Context& ctx();
 
-// "dir/f-####.png" with frame 7 -> "dir/f-0007.png" (as Processing's insertFrame).
+// Processing's insertFrame: "dir/f-####.png" with frame 7 -> "dir/f-0007.png"; the span
+// from the first to the last '#' is replaced ("a#b#c" -> "a007c"); a lone '#' is kept.
 std::string insertFrame(const std::string& pattern, int frame);
+// Whether insertFrame changes the name (--out then saves every frame).
+bool isFramePattern(const std::string& pattern);
 
 }  // namespace p3d

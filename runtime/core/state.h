@@ -2,7 +2,7 @@
 //
 // Pure CPU state with no GL, so tests can drive the Processing API against it directly.
 // The rules (which calls reset what, when values are captured) are Processing 4's, from
-// PGraphicsOpenGL: see shared/spec/processing-p3d.md §1-§3, §6 and §8.
+// PGraphicsOpenGL (processing/processing4, core/src/processing/opengl).
 #pragma once
 #include <array>
 #include <vector>
@@ -102,6 +102,7 @@ struct State {
   // --- hint() (persist across frames, as Processing's hints[]) ---
   bool depthTest = true;        // DISABLE_DEPTH_TEST clears it
   bool depthMask = true;        // DISABLE_DEPTH_MASK clears it
+  bool depthSort = false;       // ENABLE_DEPTH_SORT sets it (core/depth_sort.h)
   int renderer = 2;             // what size() asked for: P3D, or P2D / JAVA2D (drawn by P3D)
 
   // --- beginShape()/vertex()/line()/point() (api/vertex_shapes.cpp) ---

@@ -43,7 +43,7 @@ run dirzero 5 n
 run light9 5 p; run light8 5 q
 run falloff0 5 r; run falloff1 5 s
 run fillneg 5 t; run fill0 5 u; run fill300 5 v; run fill255 5 w; run fillnan 5 x
-run fill300int 5 7; run fillnegint 5 8
+run fill300int 5 _; run fillnegint 5 :
 run shine0 5 y; run shine1 5 A; run shineneg 5 B
 run shinemouse 5 C "" --mouse -500,0
 run popmatrix 5 D
@@ -55,6 +55,11 @@ run far_x 3 N; run far_z 3 O; run far_dot 3 Q; run behind 3 R
 run mirror_x 3 S; run mirror_xy 3 V; run mirror_xyz 3 W; run rot_pi 3 X
 run translate_nan 3 Y; run scale_inf 3 Z; run rotate_nan 3 6
 run camera_eye 3 1; run camera_up 3 2; run persp_fov0 3 3; run persp_far 3 4; run ortho_empty 3 5
+run star5000 2 7
+run light_nan 5 8; run ambient_nan 5 9; run ambient_none 5 0
+run translate_overflow 3 '!'; run shape_unended 5 '@'
+run cm_max0 5 .; run ell_neg 5 ,; run ell_pos 5 /; run rect_nan 5 '~'; run rect_rneg 5 %; run rect_sq 5 '&'
+run arc_far 3 '('; run noise_oct 3 ')'; run bez_neg 3 +; run bez_1 3 =
 run size_twice 5 - size_twice
 run size_zero  5 - size_zero
 run size_100   5 - size_100
@@ -194,6 +199,28 @@ check "roughness(0.3): no message" 'quiet rough03'
 check "control: a red directionalLight with a direction changes the picture" 'differs ctl_dirlight default'
 check "control: roughness(0.05) differs from roughness(0.3)" 'differs ctl_rough rough03'
 check "control: PHONG_SPECULAR differs from PROCESSING_SPECULAR" 'differs ctl_model modelphong'
+
+# issue 21: a concave polygon past 4,096 vertices, lights and transforms past the float
+# range, a shape never ended. The star of 2,500 points (radii 60, 20) has the area of its
+# 5,000 triangles from the centre: 2500 * 60 * 20 * sin(pi / 2500) = 3769.9 pixels. White on
+# black, the picture's mean times its 30,000 pixels is the area covered (2x MSAA edges count
+# by their share); a fan over it covers the convex hull, about pi * 60^2 = 11,310.
+cover=$(convert star5000.png -colorspace gray -format "%[fx:mean*w*h]" info: 2>/dev/null)
+check "a 5,000-vertex concave star covers its area (3769.9 px within 5%; got $cover), silently" 'exits0 star5000 && awk -v c="$cover" "BEGIN { exit !(c > 3581 && c < 3958) }" && quiet star5000'
+check "pointLight(NAN position) and spotLight(INFINITY angle) ignored == lights() alone" 'same light_nan default'
+check "pointLight/spotLight non-finite: one message each" 'once light_nan "pointLight(255.000000, 255.000000, 255.000000, nan, 0.000000, 100.000000): the values must be finite numbers; ignored" && once light_nan "spotLight(255.000000, 0.000000, 0.000000, 0.000000, 0.000000, 100.000000, 0.000000, 0.000000, -1.000000, inf, 2.000000): the values must be finite numbers; ignored"'
+check "ambientLight(NAN, ...) ignored == the scene without it, one message" 'same ambient_nan ambient_none && once ambient_nan "ambientLight(nan, 100.000000, 100.000000, 0.000000, 0.000000, 0.000000): the values must be finite numbers; ignored"'
+check "translate(3e38) twice: the second overflows, ignored with one message; the third brings the sphere back" 'same translate_overflow default && once translate_overflow "): the transformation overflows the float range; ignored"'
+check "beginShape() never ended: one message over 5 frames, the rest drawn" 'same shape_unended default && once shape_unended "beginShape(): no endShape() before the end of the frame; the shape is not drawn"'
+
+# issue 18: 2D primitives, colorMode, noise, curves
+check "colorMode(RGB, 0) is ignored: the default picture, one message" 'same cm_max0 default && once cm_max0 "colorMode(RGB, 0, 0, 0, 0): every maximum must be a positive number; ignored"'
+check "ellipse with negative sizes == the positive ellipse, silent" 'same ell_neg ell_pos && differs ell_pos bg && quiet ell_neg'
+check "rect(NAN, ...): background, one message" 'same rect_nan bg && once rect_nan "rect(nan, 0, 50, 50): the values must be finite numbers; not drawn"'
+check "rect with a negative corner radius == square corners, one message" 'same rect_rneg rect_sq && differs rect_sq bg && once rect_rneg "corner radii must be 0 or more"'
+check "arc from -1e30: drawn, exit 0, silent" 'exits0 arc_far && differs arc_far bg && quiet arc_far'
+check "noiseDetail(2^30): 64 octaves, one message" 'exits0 noise_oct && once noise_oct "noiseDetail(1073741824): more than 64 octaves add nothing a float can hold; using 64"'
+check "bezierDetail(-5) == bezierDetail(1), one message" 'same bez_neg bez_1 && once bez_neg "bezierDetail(-5): the detail must be 1..10000; using 1"'
 
 # no run may leave an error behind: every run exited 0
 allzero=1
