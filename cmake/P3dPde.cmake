@@ -11,6 +11,7 @@
 # pde2cpp: no GL, no runtime; only the C++ standard library.
 file(GLOB P3D_PDE2CPP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/../runtime/pde/*.cpp)
 add_executable(pde2cpp ${P3D_PDE2CPP_SOURCES})
+target_include_directories(pde2cpp PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../runtime)  # core/utf8.h
 target_compile_options(pde2cpp PRIVATE ${P3D_WARNINGS})
 
 # p3d_java: what pde/java.h declares (Java's number text, exceptions with the .pde line, ...).

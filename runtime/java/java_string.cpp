@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/java_number.h"
+#include "core/utf8.h"
 #include "pde/java.h"
 
 namespace pde {
@@ -12,28 +13,15 @@ String floatToString(float v) { return String(p3d::javaFloatText(v)); }
 String doubleToString(double v) { return String(p3d::javaDoubleText(v)); }
 
 // ---- UTF-8 <-> UTF-16 -----------------------------------------------------------------------
+// Decoded as Java's UTF-8 decoder does: a byte that starts no valid sequence is U+FFFD.
 std::u16string utf16(const std::string& s) {
   std::u16string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
-    unsigned char c = static_cast<unsigned char>(s[i]);
     std::uint32_t cp = 0xFFFD;
-    int len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-    if (len == 1) {
-      cp = c;
-    } else if (len > 1 && i + std::size_t(len) <= s.size()) {
-      cp = c & (0x7F >> len);
-      bool ok = true;
-      for (int k = 1; k < len; k++) {
-        unsigned char t = static_cast<unsigned char>(s[i + std::size_t(k)]);
-        ok = ok && (t >> 6) == 2;
-        cp = (cp << 6) | (t & 0x3F);
-      }
-      if (!ok) cp = 0xFFFD, len = 1;
-    } else {
-      len = 1;
-    }
-    i += std::size_t(len);
+    int n = p3d::utf8Sequence(s, i, cp);
+    if (n == 0) cp = 0xFFFD, n = 1;
+    i += std::size_t(n);
     if (cp >= 0x10000) {
       cp -= 0x10000;
       out += char16_t(0xD800 + (cp >> 10));
@@ -56,21 +44,7 @@ std::string utf8(const std::u16string& s) {
     } else if (cp >= 0xD800 && cp < 0xE000) {
       cp = '?';  // a lone surrogate: Java's encoder writes '?'
     }
-    if (cp < 0x80) {
-      out += char(cp);
-    } else if (cp < 0x800) {
-      out += char(0xC0 | (cp >> 6));
-      out += char(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += char(0xE0 | (cp >> 12));
-      out += char(0x80 | ((cp >> 6) & 0x3F));
-      out += char(0x80 | (cp & 0x3F));
-    } else {
-      out += char(0xF0 | (cp >> 18));
-      out += char(0x80 | ((cp >> 12) & 0x3F));
-      out += char(0x80 | ((cp >> 6) & 0x3F));
-      out += char(0x80 | (cp & 0x3F));
-    }
+    out += p3d::encodeUtf8(cp);
   }
   return out;
 }

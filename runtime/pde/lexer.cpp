@@ -1,6 +1,8 @@
 // lexer.cpp - Java's tokens (JLS 3), Processing's #RRGGBB, and the comments kept for the port.
 #include "lexer.h"
 
+#include "core/utf8.h"
+
 #include <cctype>
 #include <cstdint>
 
@@ -11,23 +13,7 @@ bool isIdentStart(unsigned char c) { return std::isalpha(c) || c == '_' || c == 
 bool isIdentPart(unsigned char c) { return isIdentStart(c) || std::isdigit(c); }
 bool isHex(char c) { return std::isxdigit(static_cast<unsigned char>(c)); }
 
-void appendUtf8(std::string& out, std::uint32_t cp) {
-  if (cp < 0x80) {
-    out += char(cp);
-  } else if (cp < 0x800) {
-    out += char(0xC0 | (cp >> 6));
-    out += char(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += char(0xE0 | (cp >> 12));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  } else {
-    out += char(0xF0 | (cp >> 18));
-    out += char(0x80 | ((cp >> 12) & 0x3F));
-    out += char(0x80 | ((cp >> 6) & 0x3F));
-    out += char(0x80 | (cp & 0x3F));
-  }
-}
+void appendUtf8(std::string& out, std::uint32_t cp) { out += p3d::encodeUtf8(cp); }
 
 // The operators, longest first (JLS 3.11, 3.12).
 const char* const kOps[] = {">>>=", "<<=", ">>=", ">>>", "...", "->", "::", "++", "--", "&&", "||", "==",

@@ -10,6 +10,8 @@ const std::vector<const char*>& apiLines() {
   static const std::vector<const char*> lines = {
       // environment
       "var int width", "var int height", "var int frameCount", "var float frameRate", "var boolean focused",
+      "var int pixelDensity", "var int pixelWidth", "var int pixelHeight", "w void pixelDensity(int density)",
+      "r int displayDensity()",
       "w void size(int width, int height)", "w void size(int width, int height, String renderer)",
       "w void frameRate(float fps)", "r int millis()", "w void noLoop()", "w void loop()", "w void redraw()",
       "w void exit()", "w void smooth()", "w void smooth(int level)", "w void noSmooth()", "w void saveFrame()",

@@ -117,6 +117,17 @@ void Parser::tab() {
   }
 }
 
+// A method of a class (owner), or a function of the sketch (owner null), in source order.
+void Parser::addMethod(ClassDecl* owner, std::unique_ptr<Method> m) {
+  if (owner) {
+    owner->order.push_back({'m', int(owner->methods.size())});
+    owner->methods.push_back(std::move(m));
+  } else {
+    sketch_.members.push_back({Member::MethodM, int(sketch_.methods.size())});
+    sketch_.methods.push_back(std::move(m));
+  }
+}
+
 // One member of the sketch (owner null) or of a class.
 void Parser::member(ClassDecl* owner) {
   Pos p = cur().pos;
@@ -173,8 +184,7 @@ void Parser::member(ClassDecl* owner) {
     i_++;
     auto m = method(mods, TypeName(), owner->name, p, owner);
     m->isCtor = true;
-    owner->order.push_back({'m', int(owner->methods.size())});
-    owner->methods.push_back(std::move(m));
+    addMethod(owner, std::move(m));
     return;
   }
   TypeName t;
@@ -188,14 +198,7 @@ void Parser::member(ClassDecl* owner) {
     Pos namePos = cur().pos;
     std::string name = ident("a name");
     if (isOp("(")) {
-      auto m = method(mods, t, name, p, owner);
-      if (owner) {
-        owner->order.push_back({'m', int(owner->methods.size())});
-        owner->methods.push_back(std::move(m));
-      } else {
-        sketch_.members.push_back({Member::MethodM, int(sketch_.methods.size())});
-        sketch_.methods.push_back(std::move(m));
-      }
+      addMethod(owner, method(mods, t, name, p, owner));
       return;
     }
     if (isVoid) {
@@ -215,10 +218,10 @@ void Parser::member(ClassDecl* owner) {
     if (owner) {
       owner->order.push_back({'f', int(owner->fields.size())});
       owner->fields.push_back(std::move(f));
-    } else {
-      sketch_.members.push_back({Member::FieldM, int(sketch_.fields.size())});
-      sketch_.fields.push_back(std::move(f));
+      return;
     }
+    sketch_.members.push_back({Member::FieldM, int(sketch_.fields.size())});
+    sketch_.fields.push_back(std::move(f));
     return;
   }
   if (owner) {

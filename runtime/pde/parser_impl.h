@@ -66,6 +66,7 @@ class Parser {
   StmtP simple(SK kind, Pos pos);
   Modifiers modifiers();
   void member(ClassDecl* owner);  // owner null: the sketch
+  void addMethod(ClassDecl* owner, std::unique_ptr<Method> m);
   std::unique_ptr<ClassDecl> classDecl(Modifiers mods, Pos pos, ClassDecl* outer);
   std::unique_ptr<Method> method(Modifiers mods, TypeName ret, std::string name, Pos pos, ClassDecl* owner);
   void params(Method& m);
