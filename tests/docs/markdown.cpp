@@ -237,7 +237,13 @@ RunResult run(const std::string& command, const fs::path& dir) {
                                        "$1" + binDir().string() + "/");
   std::string quoted;
   for (char c : cmd) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string full = "cd '" + dir.string() + "' && bash -c '" + quoted + "' 2>&1";
+  // Under the sanitizer run (.ci/run) leak checks are off for the pages' commands: a page may
+  // show the EGL fallback, and Mesa's EGL driver keeps ~400 bytes until exit from frames
+  // LeakSanitizer cannot name (the same rule as the EGL runs of tests/cli). ASan's other checks
+  // stay on; leaks of the runtime itself are checked by every other test.
+  const std::string full = "cd '" + dir.string() +
+                           "' && ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 bash -c '" +
+                           quoted + "' 2>&1";
   RunResult r;
   FILE* p = popen(full.c_str(), "r");
   if (!p) {
