@@ -8,21 +8,28 @@
 #   ./run.sh --watch SKETCH [flags]     rebuild when one of the sketch's files is saved and restart
 #                                       its window at the same place (Processing's Run button)
 set -euo pipefail
-cd "$(dirname "$0")"
-root=$(pwd)
+caller=$(pwd)  # a sketch path and the sketch's own relative paths (--out x.png) mean what they say here
 watch=0 pdecpp=""
 if [ "${1:-}" = --watch ]; then watch=1; shift; fi
 sketch="${1:-shininess}"; shift || true
-scripts/deps.sh build
-
-# A path (a folder, or a .pde/.cpp file in its folder): built out of the tree, build/run/NAME.
-if [[ "$sketch" == */* || "$sketch" == *.pde ]] && [ ! -e "$sketch" ]; then
-  echo "run.sh: no sketch at $sketch (give a sketch folder, its main .pde, or a sketch's name)" >&2
-  exit 2
-fi
-if [ -d "$sketch" ] || [[ "$sketch" == *.pde || "$sketch" == *.cpp ]]; then
+# A path (it has a /, ends in .pde/.cpp, or is a folder here) is taken from where run.sh was
+# called; any other name is one of the repository's sketches.
+ispath=0
+if [[ "$sketch" == */* || "$sketch" == *.pde || "$sketch" == *.cpp ]] || [ -d "$sketch" ]; then
+  ispath=1
+  if [ ! -e "$sketch" ]; then
+    echo "run.sh: no sketch at $sketch (give a sketch folder, its main .pde, or a sketch's name)" >&2
+    exit 2
+  fi
   folder=$(cd "$(dirname "$sketch")" && pwd)/$(basename "$sketch")
   [ -d "$sketch" ] || folder=$(dirname "$folder")
+fi
+cd "$(dirname "$0")"
+root=$(pwd)
+scripts/deps.sh build
+
+# A sketch folder anywhere (or a .pde/.cpp file in it): built out of the tree, build/run/NAME.
+if [ $ispath -eq 1 ]; then
   folder=${folder%/}
   name=$(basename "$folder")
   if [ ! -f "$folder/$name.pde" ] && [ ! -f "$folder/$name.cpp" ]; then
@@ -40,6 +47,8 @@ else
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
 build() { cmake --build build -j"$(nproc)" --target "$target"; }
+rundir=$root  # where the sketch runs: the repository for its own sketches, the caller's folder for a path
+[ $ispath -eq 1 ] && rundir=$caller
 
 # --watch rebuilds with the build's own commands for this one sketch (compile_commands.json,
 # the target's link.txt): make's walk over the whole project costs more than the compile itself
@@ -57,6 +66,7 @@ quick_build() {
 
 if [ $watch -eq 0 ]; then
   build
+  cd "$rundir"
   exec "$exe" "$@"
 fi
 
@@ -67,7 +77,7 @@ state() { find "${watched[@]}" -maxdepth 1 -type f \( -name '*.pde' -o -name '*.
 window_of() { timeout 5 xdotool search --sync --onlyvisible --pid "$1" 2>/dev/null | head -1; }
 pid=""
 start() {
-  "$exe" "$@" &
+  (cd "$rundir" && exec "$exe" "$@") &
   pid=$!
 }
 stop() { [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null || true; }

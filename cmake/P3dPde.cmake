@@ -86,4 +86,9 @@ if(P3D_SKETCH AND IS_DIRECTORY ${P3D_SKETCH})
     set_target_properties(run_${p3d_run_name} PROPERTIES OUTPUT_NAME ${p3d_run_name}
                           RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/run)
   endif()
+  # Built only when asked for (run.sh names it): the whole build and its tests do not depend
+  # on the last sketch a student ran, which may have an error in it today.
+  if(TARGET run_${p3d_run_name})
+    set_target_properties(run_${p3d_run_name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
 endif()
