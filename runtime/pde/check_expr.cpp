@@ -294,6 +294,12 @@ const Type* Checker::name(Expr& e, Ctx& c) {
   if (auto it = m_.apiVars.find(n); it != m_.apiVars.end()) {
     e.var = it->second;
     if (it->second->api->missing) return fail(e.pos, n + " is Processing's, but not in this runtime yet");
+    // Java's renderer names are Strings ("processing.opengl.PGraphics3D"); processing.h's are
+    // numbers, so anywhere but in size() the port would print or compare something else.
+    if (it->second->api->kind == LibEntry::Constant && it->second->api->ret == "String" && !allowedUse_.count(&e))
+      return fail(e.pos, n + " names a renderer: the C++ port takes it only as size()'s third argument, size(w, h, " + n + ")");
+    if (n == "pixels" && !allowedUse_.count(&e))
+      return fail(e.pos, "pixels as a whole array: the C++ port has pixels[i] and pixels.length (copy it element by element)");
     return it->second->type;
   }
   if (auto it = m_.classByName.find(n); it != m_.classByName.end()) {
@@ -319,6 +325,7 @@ const Type* Checker::name(Expr& e, Ctx& c) {
 
 const Type* Checker::field(Expr& e, Ctx& c) {
   Expr& r = *e.kids[0];
+  if (e.text == "length") allowedUse_.insert(&r);  // pixels.length
   // this.x: not `this` handed to other code
   const Type* rt = r.kind == EK::This && c.cls && !c.isStatic ? (r.t = T.cls(c.cls)) : expr(r, c);
   if (rt->isError()) return rt;
@@ -483,6 +490,7 @@ const Type* Checker::call(Expr& e, Ctx& c) {
   Expr* recv = e.kids[0].get();
   std::vector<Func*> cands;
   std::string what = e.text;
+  if (!recv && e.text == "size" && e.kids.size() == 4) allowedUse_.insert(e.kids[3].get());
   if (c.names) c.names->insert(e.text);
   if (c.calls && !recv) c.calls->insert(e.text);
   if (!recv) {
@@ -554,9 +562,16 @@ const Type* Checker::call(Expr& e, Ctx& c) {
     }
     if (cands.empty()) return fail(e.pos, rt->java() + " has no method " + e.text + "()");
   }
+  // IntList.shuffle(this): `this` is the sketch (PApplet), which has no other use in the port:
+  // the one-parameter shuffle, whose C++ ignores its argument (it takes the sketch's random()).
+  if (e.text == "shuffle" && e.kids.size() == 2 && e.kids[1]->kind == EK::This && !c.cls && recv)
+    for (Func* f : cands)
+      if (f->params.size() == 1) {
+        e.kids[1]->t = T.error();
+        e.func = f;
+        return f->ret;
+      }
   std::vector<Expr*> as = args(e, c);
-  // IntList.shuffle(this): `this` is the sketch (PApplet)
-  if (e.text == "shuffle" && as.size() == 1 && as[0]->kind == EK::This && !c.cls) as[0]->t = T.error();
   Func* f = choose(cands, as, e.pos, what);
   if (!f) return T.error();
   e.func = f;
@@ -930,6 +945,7 @@ const Type* Checker::expr(Expr& e, Ctx& c, const Type* expected) {
       t = fail(e.pos, "{ ... } here: write new int[] { ... } (with the element type)");
       break;
     case EK::Index: {
+      allowedUse_.insert(e.kids[0].get());  // pixels[i]
       const Type* a = expr(*e.kids[0], c);
       const Type* i = T.unboxed(expr(*e.kids[1], c));
       if (a->isError()) break;

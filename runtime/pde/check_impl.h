@@ -4,6 +4,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,9 @@ class Checker {
 
   Model& m_;
   Diagnostics& d_;
+  // Where the names the port has only in one form may be: size(w, h, P3D)'s renderer (JAVA2D,
+  // P2D, P3D), pixels[i] and pixels.length (pixels).
+  std::set<const Expr*> allowedUse_;
   Types& T;
   std::map<const Type*, const Type*> iterCache_;
   std::map<std::pair<const LibEntry*, const Type*>, Var*> libVars_;  // PVector's x, y, z

@@ -350,7 +350,8 @@ std::string Emitter::call(const Expr& e) {
     if (f->libOwner && f->libOwner->name == "ArrayList" && n == "remove" && f->params[0]->kind == Type::Lib &&
         recv && recv->t && !recv->t->args.empty() && recv->t->args[0]->kind == Type::Boxed)
       cpp = "removeElement";  // remove(Object) on a list of Integer: not remove(int index)
-    if (cpp.find('$') != std::string::npos) {
+    // a pattern ("std::sqrt($0)"), or a whole expression without arguments ("long(millis())")
+    if (cpp.find('$') != std::string::npos || (!cpp.empty() && cpp.back() == ')')) {
       std::string s;
       for (std::size_t i = 0; i < cpp.size(); i++) {
         if (cpp[i] == '$' && i + 1 < cpp.size() && cpp[i + 1] == 'r') {

@@ -63,3 +63,13 @@ set_tests_properties(pde_number PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 add_test(NAME pde_lines
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_lines.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR}/sketches/pde/ambient pde_ambient)
+
+# pde2cpp's tables (runtime/pde/library*.cpp) against processing.h and pde/java.h: a call of
+# every entry, translated and compiled.
+file(GLOB P3D_PDE_LIBRARY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/pde/library*.cpp)
+add_executable(pde_api_sketch api_sketch.cpp ${P3D_PDE_LIBRARY_SOURCES})
+target_include_directories(pde_api_sketch PRIVATE ${PROJECT_SOURCE_DIR}/runtime/pde)
+target_compile_options(pde_api_sketch PRIVATE ${P3D_WARNINGS})
+add_test(NAME pde_api
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pde_api.sh $<TARGET_FILE:pde_api_sketch> $<TARGET_FILE:pde2cpp>
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/api)
