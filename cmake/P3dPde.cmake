@@ -19,7 +19,11 @@ file(GLOB P3D_JAVA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/../runtim
 add_library(p3d_java STATIC ${P3D_JAVA_SOURCES})
 target_link_libraries(p3d_java PUBLIC p3d_core)
 target_include_directories(p3d_java PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../runtime)
-target_compile_options(p3d_java PRIVATE ${P3D_WARNINGS} PUBLIC -fwrapv)
+# What links p3d_java is a translated sketch: -fwrapv gives Java's wrapping int arithmetic, and
+# pde2cpp has already put Java's evaluation order into the C++ (C++17's sequencing), so g++'s
+# -Wsequence-point and -Woverflow would only warn a student about Java that means what it says
+# (i += i++; 46341 * 46341).
+target_compile_options(p3d_java PRIVATE ${P3D_WARNINGS} PUBLIC -fwrapv -Wno-sequence-point -Wno-overflow)
 
 # The names a project outside uses (cmake/P3dSketch.cmake), also in this tree and under FetchContent.
 add_library(p3d::p3d ALIAS p3d)
