@@ -46,5 +46,9 @@ function(p3d_add_sketch name)
     add_executable(${name} ${cpp})
     target_link_libraries(${name} PRIVATE p3d::p3d)
   endif()
-  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  # EXPORT_COMPILE_COMMANDS: the project's compile_commands.json lists the sketch, so an editor
+  # (clangd) finds processing.h and the port's flags; the translated .cpp's #line directives send
+  # it back to the .pde tabs.
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+                                           EXPORT_COMPILE_COMMANDS ON)
 endfunction()

@@ -15,7 +15,9 @@ cmake --build "$work/consumer" -j2 >"$work/build.log" 2>&1 || { tail -30 "$work/
 grep -qx "orbit 60.0" "$work/orbit.out" || { echo "FAIL: Orbit printed: $(cat "$work/orbit.out")"; exit 1; }
 (cd "$work" && ./consumer/spin --headless --frames 2 --out spin.png 2>spin.err)
 [ -s "$work/orbit.png" ] && [ -s "$work/spin.png" ] || { echo "FAIL: no pictures"; exit 1; }
-[ -f "$work/consumer/compile_commands.json" ] || [ -f "$build/compile_commands.json" ] || { echo "FAIL: no compile_commands.json"; exit 1; }
+grep -q "p3d_sketch/Orbit/Orbit.cpp" "$work/consumer/compile_commands.json" 2>/dev/null &&
+  grep -q "spin.cpp" "$work/consumer/compile_commands.json" ||
+  { echo "FAIL: the project's compile_commands.json does not list its two sketches"; exit 1; }
 cmake -S "$src/tests/pde/consumer_fetch" -B "$work/fetch" -DP3D_SOURCE="$src" >"$work/fetch.log" 2>&1 \
   || { tail -20 "$work/fetch.log"; exit 1; }
 grep -q "Orbit" "$work/fetch/Makefile" "$work/fetch/build.ninja" 2>/dev/null || { echo "FAIL: FetchContent: no Orbit target"; exit 1; }
