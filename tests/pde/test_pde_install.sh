@@ -8,8 +8,14 @@ set -euo pipefail
 build=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
+# A runtime built with P3D_SANITIZE (scripts/sanitize.sh) is instrumented: what links it needs
+# the sanitizers' runtime too.
+san=()
+if grep -q '^P3D_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then
+  san=(-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+fi
 cmake -S "$src/tests/pde/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" \
-      -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
+      -DCMAKE_BUILD_TYPE=Release "${san[@]}" >"$work/configure.log"
 cmake --build "$work/consumer" -j2 >"$work/build.log" 2>&1 || { tail -30 "$work/build.log"; exit 1; }
 (cd "$work" && ./consumer/Orbit --headless --frames 3 --out orbit.png >orbit.out 2>orbit.err)
 grep -qx "orbit 60.0" "$work/orbit.out" || { echo "FAIL: Orbit printed: $(cat "$work/orbit.out")"; exit 1; }
