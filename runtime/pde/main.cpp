@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
       if (!entry.is_regular_file()) continue;
       fs::path p = entry.path();
       if (p.extension() == ".pde" && p.filename() != mainTab.filename()) others.push_back(p);
-      if (p.extension() == ".java") javaTabs.push_back(p.string());
+      if (p.extension() == ".java")  // named as the .pde tabs' messages name theirs
+        javaTabs.push_back(print ? p.filename().string() : fs::absolute(p, ec).lexically_normal().string());
     }
   }
   for (const std::string& t : extraTabs) others.push_back(t);
