@@ -103,17 +103,29 @@ Modifiers Parser::modifiers() {
   }
 }
 
+// One item (a member or a statement) that may fail: its error has been reported, and the parse
+// goes on after it (skipConstruct), so one mistake gives one message rather than a cascade.
+// Past 50 errors the Abort goes on up. The position always moves (never a loop in place).
+template <class F>
+void Parser::oneItem(F parse) {
+  std::size_t before = i_;
+  try {
+    parse();
+  } catch (const Abort&) {
+    if (diag_.errors() > 50) throw;
+    skipConstruct(before);
+  }
+  if (i_ == before) i_++;
+}
+
 void Parser::tab() {
-  while (!atEnd()) {
-    std::size_t before = i_;
-    recovering_ = false;
-    try {
-      member(nullptr);
-    } catch (const Abort&) {
-      if (diag_.errors() > 50) return;
-      skipConstruct(before);
+  try {
+    while (!atEnd()) {
+      recovering_ = false;
+      oneItem([&] { member(nullptr); });
     }
-    if (i_ == before) i_++;  // never loop in place
+  } catch (const Abort&) {
+    // too many errors: the rest of the tab is not read
   }
 }
 
@@ -263,16 +275,7 @@ std::unique_ptr<ClassDecl> Parser::classDecl(Modifiers mods, Pos p, ClassDecl* o
     while (accept(","));
   }
   expect("{", "to open the class body");
-  while (!isOp("}") && !atEnd()) {
-    std::size_t before = i_;
-    try {
-      member(c.get());
-    } catch (const Abort&) {
-      if (diag_.errors() > 50) throw;
-      skipConstruct(before);
-    }
-    if (i_ == before) i_++;
-  }
+  while (!isOp("}") && !atEnd()) oneItem([&] { member(c.get()); });
   c->end = cur().end;
   expect("}", "to close the class body");
   return c;
@@ -325,16 +328,7 @@ StmtP Parser::simple(SK kind, Pos pos) {
 StmtP Parser::block() {
   StmtP b = simple(SK::Block, cur().pos);
   expect("{", "to open the block");
-  while (!isOp("}") && !atEnd()) {
-    std::size_t before = i_;
-    try {
-      b->body.push_back(statement());
-    } catch (const Abort&) {
-      if (diag_.errors() > 50) throw;
-      skipConstruct(before);
-    }
-    if (i_ == before) i_++;
-  }
+  while (!isOp("}") && !atEnd()) oneItem([&] { b->body.push_back(statement()); });
   b->end = cur().end;
   expect("}", "to close the block");
   return b;
@@ -586,16 +580,7 @@ StmtP Parser::switchStatement(Pos p) {
       throw Abort();
     }
     expect(":", "after the case");
-    while (!is("case") && !is("default") && !isOp("}") && !atEnd()) {
-      std::size_t before = i_;
-      try {
-        c.body.push_back(statement());
-      } catch (const Abort&) {
-        if (diag_.errors() > 50) throw;
-        skipConstruct(before);
-      }
-      if (i_ == before) i_++;
-    }
+    while (!is("case") && !is("default") && !isOp("}") && !atEnd()) oneItem([&] { c.body.push_back(statement()); });
     s->cases.push_back(std::move(c));
   }
   s->end = cur().end;

@@ -65,6 +65,8 @@ class Parser {
   StmtP switchStatement(Pos pos);
   StmtP simple(SK kind, Pos pos);
   Modifiers modifiers();
+  template <class F>
+  void oneItem(F parse);
   void member(ClassDecl* owner);  // owner null: the sketch
   void addMethod(ClassDecl* owner, std::unique_ptr<Method> m);
   std::unique_ptr<ClassDecl> classDecl(Modifiers mods, Pos pos, ClassDecl* outer);
