@@ -154,6 +154,20 @@ class ArrayList : public Object {
   int mod_ = 0;
 };
 
+// The array() and join() of IntList, FloatList and StringList (processing.data): one text.
+template <class T>
+Array<T> listArray(const std::vector<T>& v) {
+  Array<T> a = newArray<T>(int(v.size()));
+  std::copy(v.begin(), v.end(), a.begin());
+  return a;
+}
+template <class T>
+String listJoin(const std::vector<T>& v, const String& separator) {
+  String s("");
+  for (std::size_t i = 0; i < v.size(); i++) s = (i ? s + separator : s) + str(v[i]);
+  return s;
+}
+
 // Processing's IntList and FloatList (processing.data): one template, the class names Java has.
 template <class N>
 class NumberList : public Object {
@@ -227,16 +241,8 @@ class NumberList : public Object {
   void reverse() { std::reverse(v_.begin(), v_.end()); }
   Ref<NumberList> copy() const { return new NumberList(*this); }
   Array<N> array() const { return toArray(); }
-  Array<N> toArray() const {
-    Array<N> a = newArray<N>(size());
-    std::copy(v_.begin(), v_.end(), a.begin());
-    return a;
-  }
-  String join(const String& separator) const {
-    String s("");
-    for (std::size_t i = 0; i < v_.size(); i++) s = (i ? s + separator : s) + str(v_[i]);
-    return s;
-  }
+  Array<N> toArray() const { return listArray(v_); }
+  String join(const String& separator) const { return listJoin(v_, separator); }
   String toString() override;  // "IntList size=3 [ 1, 2, 3 ]"
 
   const N* begin() const { return v_.data(); }
@@ -284,16 +290,8 @@ class StringList : public Object {
   void sort();  // by String.compareTo
   void reverse() { std::reverse(v_.begin(), v_.end()); }
   Array<String> array() const { return toArray(); }
-  Array<String> toArray() const {
-    Array<String> a = newArray<String>(size());
-    std::copy(v_.begin(), v_.end(), a.begin());
-    return a;
-  }
-  String join(const String& separator) const {
-    String s("");
-    for (std::size_t i = 0; i < v_.size(); i++) s = (i ? s + separator : s) + str(v_[i]);
-    return s;
-  }
+  Array<String> toArray() const { return listArray(v_); }
+  String join(const String& separator) const { return listJoin(v_, separator); }
   String toString() override;  // StringList size=2 [ "a", "b" ]
   const String* begin() const { return v_.data(); }
   const String* end() const { return v_.data() + v_.size(); }
