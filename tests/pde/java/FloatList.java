@@ -18,6 +18,7 @@ public class FloatList implements Iterable<Float> {
   public float sum() { double s = 0; for (float x : data) s += x; return (float) s; }
   public void sort() { Arrays.sort(data); }
   public void reverse() { for (int i = 0, j = data.length - 1; i < j; i++, j--) { float t = data[i]; data[i] = data[j]; data[j] = t; } }
+  public float[] array() { return data.clone(); }
   public String join(String sep) { StringBuilder sb = new StringBuilder(); for (int i = 0; i < data.length; i++) { if (i > 0) sb.append(sep); sb.append(data[i]); } return sb.toString(); }
   public String toString() { return "FloatList size=" + size() + " [ " + join(", ") + " ]"; }
   public Iterator<Float> iterator() { List<Float> l = new ArrayList<>(); for (float x : data) l.add(x); return l.iterator(); }

@@ -11,6 +11,7 @@ public class StringList implements Iterable<String> {
   public boolean hasValue(String s) { return data.contains(s); }
   public void sort() { Collections.sort(data); }
   public void reverse() { Collections.reverse(data); }
+  public String[] array() { return data.toArray(new String[0]); }
   public String join(String sep) { return String.join(sep, data); }
   public String toString() {
     StringBuilder sb = new StringBuilder("StringList size=" + size() + " [ ");

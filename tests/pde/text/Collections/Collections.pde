@@ -77,6 +77,8 @@ void setup() {
   scores.increment(1);
   scores.reverse();
   println(scores.get(0) + " " + scores.hasValue(11) + " " + scores.index(30));
+  int[] copied = scores.array();
+  println(scores.join(":") + " " + copied.length + " " + copied[0]);
   FloatList temps = new FloatList();
   temps.append(21.5);
   temps.append(19.25);
@@ -89,6 +91,7 @@ void setup() {
   words.append("alpha");
   words.sort();
   println(words + " " + words.hasValue("alpha"));
+  println(temps.join(" ") + " " + temps.array().length + " " + words.join("+") + " " + words.array()[1]);
   for (String w : words) {
     println(w.toUpperCase());
   }
