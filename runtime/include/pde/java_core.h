@@ -114,13 +114,15 @@ constexpr I mod(I a, I b) {
 }
 
 // Shifts: Java uses the low 5 (int) or 6 (long) bits of the count; << of a negative value is
-// defined; >>> shifts in zeros.
+// defined; >>> shifts in zeros. The left operand alone gives the type (JLS 15.19): the count is
+// an int here whatever its Java type (its low bits survive the conversion), so 1L << 70 and
+// x << n with a long n each choose one overload.
 constexpr int shl(int a, int n) { return int(std::uint32_t(a) << (n & 31)); }
-constexpr long shl(long a, long n) { return long(std::uint64_t(a) << (n & 63)); }
+constexpr long shl(long a, int n) { return long(std::uint64_t(a) << (n & 63)); }
 constexpr int shr(int a, int n) { return a >> (n & 31); }
-constexpr long shr(long a, long n) { return a >> (n & 63); }
+constexpr long shr(long a, int n) { return a >> (n & 63); }
 constexpr int ushr(int a, int n) { return int(std::uint32_t(a) >> (n & 31)); }
-constexpr long ushr(long a, long n) { return long(std::uint64_t(a) >> (n & 63)); }
+constexpr long ushr(long a, int n) { return long(std::uint64_t(a) >> (n & 63)); }
 
 // ---------------------------------------------------------------------------------------------
 // Objects and references. A Java class becomes a C++ class derived from Object; a variable of
