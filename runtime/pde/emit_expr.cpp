@@ -231,9 +231,10 @@ std::string Emitter::receiver(const Expr& r) {
   if (t->kind == Type::Array) return expr(r) + ".";
   if (t->kind == Type::Lib && !t->lib->byRef) return expr(r) + ".";
   if (r.kind == EK::New) return typeFor(t) + "(" + expr(r) + ")->";  // owned, so freed after use
-  // a PVector method's result is a C++ PVector (or PVector&, the vector itself), not a Ref
-  if (r.kind == EK::Call && r.func && r.func->kind == Func::Api && r.func->libOwner && !r.func->libOwner->cpp.empty() &&
-      t->kind == Type::Lib && r.func->ret == t)
+  // a PVector method's result is a C++ PVector (or PVector&, the vector itself), not a Ref; a
+  // collection's get() (or any other library method giving an object) gives a Ref
+  if (r.kind == EK::Call && r.func && r.func->kind == Func::Api && r.func->libOwner &&
+      r.func->libOwner->name == "PVector" && t->kind == Type::Lib && r.func->ret == t)
     return expr(r) + ".";
   return expr(r) + "->";
 }

@@ -439,50 +439,102 @@ std::string Emitter::loopCondition(Expr& c, Pos at) {
   return s;
 }
 
+namespace {
+
+// A break that leaves the switch from inside a case (not inside a loop or switch of its own).
+bool breaksOut(const Stmt& s) {
+  if (s.kind == SK::Break) return s.label.empty();
+  if (s.kind == SK::While || s.kind == SK::Do || s.kind == SK::For || s.kind == SK::ForEach || s.kind == SK::Switch)
+    return false;
+  for (const auto& b : s.body)
+    if (breaksOut(*b)) return true;
+  return false;
+}
+
+bool endsWithBreak(const SwitchCase& c) {
+  return !c.body.empty() && c.body.back()->kind == SK::Break && c.body.back()->label.empty();
+}
+
+// A switch on a String reads best as a chain of equals(); that chain means what Java's jump
+// means only when no case runs on into the next one and no break leaves from inside a case.
+// Cases with no statements share the next case's (case "a": case "b": ...).
+bool chainable(const Stmt& s) {
+  for (std::size_t i = 0; i < s.cases.size(); i++) {
+    const SwitchCase& c = s.cases[i];
+    if (c.body.empty()) continue;
+    if (c.fallsThrough) return false;
+    for (std::size_t k = 0; k + (endsWithBreak(c) ? 1 : 0) < c.body.size(); k++)
+      if (breaksOut(*c.body[k])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void Emitter::switchStmt(Stmt& s) {
   for (const std::string& t : hoistFor(s.expr.get(), nullptr)) line(t, s.pos);
   std::string mark = !opt_.print && stmtNeedsMarker(s) ? "pde::line = " + std::to_string(s.pos.line) + "; " : "";
-  if (s.expr->t && s.expr->t->kind == Type::String) {
-    // C++ switches on numbers only: a chain of equals(), each case's break left out
-    std::string subject = expr(*s.expr);
+  std::string subject = expr(*s.expr);
+  bool text = s.expr->t && s.expr->t->kind == Type::String;
+  if (text) {
     if (!(s.expr->kind == EK::Name && s.expr->var && (s.expr->var->kind == Var::Local || s.expr->var->kind == Var::Param))) {
       std::string n = tempName("text");
       line(mark + "String " + n + " = " + subject + ";", s.pos);
       subject = n;
+      mark.clear();
     }
-    std::string prefix;
-    const SwitchCase* deflt = nullptr;
-    for (SwitchCase& c : s.cases) {
-      if (c.labels.empty()) {
-        deflt = &c;
-        continue;
+    if (chainable(s)) {
+      // C++ switches on numbers only: a chain of equals(), each case's last break left out
+      std::string prefix, cond;
+      const SwitchCase* deflt = nullptr;
+      bool groupHasDefault = false;
+      for (SwitchCase& c : s.cases) {
+        groupHasDefault = groupHasDefault || c.labels.empty();
+        for (auto& l : c.labels) cond += (cond.empty() ? "" : " || ") + subject + ".equals(" + expr(*l) + ")";
+        if (c.body.empty()) continue;  // its labels join the next case's
+        if (groupHasDefault) {
+          deflt = &c;
+        } else {
+          line(prefix + "if (" + cond + ") {", c.pos);
+          depth_++;
+          prevStmtEnd_ = c.pos;
+          for (auto& b : c.body)
+            if (!(&b == &c.body.back() && endsWithBreak(c))) stmt(*b);
+          depth_--;
+          prefix = "} else ";
+        }
+        cond.clear();
+        groupHasDefault = false;
       }
-      std::string cond;
-      for (auto& l : c.labels) cond += (cond.empty() ? "" : " || ") + subject + ".equals(" + expr(*l) + ")";
-      line(prefix + "if (" + cond + ") {", c.pos);
-      depth_++;
-      for (auto& b : c.body)
-        if (!(b->kind == SK::Break && b->label.empty() && &b == &c.body.back())) stmt(*b);
-      depth_--;
-      prefix = "} else ";
+      if (deflt) {
+        line(prefix.empty() ? "{" : "} else {", deflt->pos);
+        depth_++;
+        prevStmtEnd_ = deflt->pos;
+        for (auto& b : deflt->body)
+          if (!(&b == &deflt->body.back() && endsWithBreak(*deflt))) stmt(*b);
+        depth_--;
+      }
+      if (!prefix.empty() || deflt) line("}");
+      return;
     }
-    if (deflt) {
-      line(prefix.empty() ? "{" : "} else {", deflt->pos);
-      depth_++;
-      for (auto& b : deflt->body)
-        if (!(b->kind == SK::Break && b->label.empty() && &b == &deflt->body.back())) stmt(*b);
-      depth_--;
-    }
-    if (!prefix.empty() || deflt) line("}");
-    return;
+    // a case runs on into the next, or a break leaves from inside one: Java's jump, to the
+    // number of the case whose label the text equals
+    std::string which = tempName("which"), pick;
+    for (std::size_t i = 0; i < s.cases.size(); i++)
+      for (auto& l : s.cases[i].labels) pick += subject + ".equals(" + expr(*l) + ") ? " + std::to_string(i) + " : ";
+    line(mark + "int " + which + " = " + pick + "-1;", s.pos);
+    subject = which;
+    mark.clear();
   }
-  line(mark + "switch (" + expr(*s.expr) + ") {", s.pos);
+  line(mark + "switch (" + subject + ") {", s.pos);
   depth_++;
-  for (SwitchCase& c : s.cases) {
+  for (std::size_t i = 0; i < s.cases.size(); i++) {
+    SwitchCase& c = s.cases[i];
     commentsBefore(c.pos);
-    std::string labels;
     if (c.labels.empty()) {
       line("default:", c.pos);
+    } else if (text) {
+      line("case " + std::to_string(i) + ":", c.pos);
     } else {
       for (auto& l : c.labels) line("case " + expr(*l) + ":", c.pos);
     }

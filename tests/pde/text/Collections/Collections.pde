@@ -66,6 +66,15 @@ void setup() {
   names.remove("Al");
   println(names);
 
+  // a list inside a map, changed through get()
+  HashMap<String, ArrayList<Integer>> groups = new HashMap<String, ArrayList<Integer>>();
+  for (int i = 0; i < 6; i++) {
+    String parity = i % 2 == 0 ? "even" : "odd";
+    if (!groups.containsKey(parity)) groups.put(parity, new ArrayList<Integer>());
+    groups.get(parity).add(i * i);
+  }
+  println(groups.get("odd").size() + " " + groups);
+
   IntList scores = new IntList();
   scores.append(30);
   scores.append(10);
