@@ -65,17 +65,6 @@ void mouseDragged();
 class MouseEvent;
 __attribute__((weak)) void mouseClicked();  // after mouseReleased(), when the mouse did not drag
 __attribute__((weak)) void mouseWheel(MouseEvent event);  // see "Input"
-// The other MouseEvent / KeyEvent forms of Processing's callbacks are not available: a sketch
-// that defines one fails to build here, on the line below that says what to write instead.
-class KeyEvent;
-void p3d_mousePressed(MouseEvent) = delete;  // write void mousePressed() { ... }: read mouseX, mouseY, mouseButton
-void mouseReleased(MouseEvent) = delete;     // write void mouseReleased() { ... }: read mouseX, mouseY, mouseButton
-void mouseClicked(MouseEvent) = delete;      // write void mouseClicked() { ... }: read mouseX, mouseY, mouseButton
-void mouseMoved(MouseEvent) = delete;        // write void mouseMoved() { ... }: read mouseX, mouseY
-void mouseDragged(MouseEvent) = delete;      // write void mouseDragged() { ... }: read mouseX, mouseY
-void p3d_keyPressed(KeyEvent) = delete;      // write void keyPressed() { ... }: read key and keyCode
-void keyReleased(KeyEvent) = delete;         // write void keyReleased() { ... }: read key and keyCode
-void keyTyped(KeyEvent) = delete;            // write void keyTyped() { ... }: read key
 
 // ---------------------------------------------------------------------------------------------
 // Types and constants (PConstants)
@@ -367,6 +356,23 @@ class MouseEvent {
  private:
   int count_, x_, y_, button_;
 };
+
+// The other MouseEvent / KeyEvent forms of Processing's callbacks are not available: a sketch
+// that defines one fails to build here, on the line below that says what to write instead.
+// KeyEvent is complete (and cannot be made) so that clang accepts the deleted definitions below:
+// a deleted function is a definition, and a definition needs its parameter types complete.
+class KeyEvent {
+ public:
+  KeyEvent() = delete;
+};
+void p3d_mousePressed(MouseEvent) = delete;  // write void mousePressed() { ... }: read mouseX, mouseY, mouseButton
+void mouseReleased(MouseEvent) = delete;     // write void mouseReleased() { ... }: read mouseX, mouseY, mouseButton
+void mouseClicked(MouseEvent) = delete;      // write void mouseClicked() { ... }: read mouseX, mouseY, mouseButton
+void mouseMoved(MouseEvent) = delete;        // write void mouseMoved() { ... }: read mouseX, mouseY
+void mouseDragged(MouseEvent) = delete;      // write void mouseDragged() { ... }: read mouseX, mouseY
+void p3d_keyPressed(KeyEvent) = delete;      // write void keyPressed() { ... }: read key and keyCode
+void keyReleased(KeyEvent) = delete;         // write void keyReleased() { ... }: read key and keyCode
+void keyTyped(KeyEvent) = delete;            // write void keyTyped() { ... }: read key
 
 // Time and date, from the computer's clock (local time); not virtual when headless.
 int second();  // 0..59
