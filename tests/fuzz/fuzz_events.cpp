@@ -136,6 +136,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         case p3d::EventType::Save:
           if (e.path.empty()) violation("save without a path", at);
           break;
+        case p3d::EventType::MouseWheel: {  // the notches are exactly the number on the line
+          std::vector<std::string> w = wordsOfLine(text, se.line);
+          if (w.size() != 3) violation("wheel line does not have 3 words", at);
+          else if (std::strtol(w[2].c_str(), nullptr, 10) != e.wheel)
+            violation("wheel notches differ from the file", at + ": '" + w[2] + "' -> " + std::to_string(e.wheel));
+          if (e.wheel < -1000000 || e.wheel > 1000000) violation("wheel notches out of range", at);
+          break;
+        }
         default:
           violation("event of unknown type", at);
       }
