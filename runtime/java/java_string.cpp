@@ -50,7 +50,10 @@ std::string utf8(const std::u16string& s) {
 }
 
 // ---- String -----------------------------------------------------------------------------------
-String::String(const char* s) : s_(std::make_shared<const std::u16string>(utf16(s ? s : "null"))) {}
+// A null pointer is Java's null (cond ? "a" : null is a const char* in C++), not the text "null".
+String::String(const char* s) {
+  if (s) s_ = std::make_shared<const std::u16string>(utf16(s));
+}
 String::String(const std::string& s) : s_(std::make_shared<const std::u16string>(utf16(s))) {}
 String::String(std::u16string u) : s_(std::make_shared<const std::u16string>(std::move(u))) {}
 

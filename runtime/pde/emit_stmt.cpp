@@ -477,10 +477,16 @@ void Emitter::switchStmt(Stmt& s) {
   std::string subject = expr(*s.expr);
   bool text = s.expr->t && s.expr->t->kind == Type::String;
   if (text) {
+    // the equals() below throw NullPointerException for a null text, as Java's switch does:
+    // the line marker goes before them whatever the subject
+    if (!opt_.print) mark = "pde::line = " + std::to_string(s.pos.line) + "; ";
     if (!(s.expr->kind == EK::Name && s.expr->var && (s.expr->var->kind == Var::Local || s.expr->var->kind == Var::Param))) {
       std::string n = tempName("text");
       line(mark + "String " + n + " = " + subject + ";", s.pos);
       subject = n;
+      mark.clear();
+    } else if (!mark.empty() && chainable(s)) {
+      line(mark.substr(0, mark.size() - 1), s.pos);
       mark.clear();
     }
     if (chainable(s)) {
