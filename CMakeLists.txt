@@ -61,6 +61,16 @@ target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
 target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG Freetype::Freetype)
 target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
+# --- p3d_cpu: the CPU renderer (runtime/render/cpu); no GL, no window -------------------------
+# -ffp-contract=off: a product and a sum stay two roundings, as llvmpipe runs the GLSL (window
+# positions equal GL's to the bit), and the SIMD and scalar lanes give the same bits.
+find_package(Threads REQUIRED)
+file(GLOB P3D_CPU_SOURCES CONFIGURE_DEPENDS runtime/render/cpu/*.cpp)
+add_library(p3d_cpu STATIC ${P3D_CPU_SOURCES})
+target_include_directories(p3d_cpu PRIVATE runtime)
+target_link_libraries(p3d_cpu PUBLIC p3d_core Threads::Threads)
+target_compile_options(p3d_cpu PRIVATE ${P3D_WARNINGS} -ffp-contract=off)
+
 # --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
 file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)
 if(NOT OSMESA_FOUND)
@@ -92,7 +102,7 @@ set_source_files_properties(runtime/render/cpu_vertex.cpp PROPERTIES COMPILE_OPT
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
 add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)
 target_include_directories(p3d PRIVATE runtime)
-target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
+target_link_libraries(p3d PUBLIC p3d_gl p3d_cpu p3d_core)
 target_compile_options(p3d PRIVATE ${P3D_WARNINGS})
 
 # p3d_add_sketches(<dir>): each <dir>/<name>.cpp and <dir>/<name>/<name>.cpp (with every

@@ -68,6 +68,10 @@ struct FrameCounters {
   long triangles = 0, drawCalls = 0;
   long raycastSpheres = 0;  // spheres the ray caster drew (their triangles: its proxy's)
   long cpuSpheres = 0;      // spheres rasterised on the CPU (render/cpu_raster.h; no GL triangles)
+  // Stage times of the frame in ms (the CPU renderer's; 0 from GL), contract C5: the vertex
+  // stage (transform, lighting, clipping, binning: in draw()), the raster stage and the
+  // resolve (at the flush: wall time on two threads, shared as the threads spent it).
+  double vertexMs = 0, rasterMs = 0, resolveMs = 0;
 };
 
 class Renderer {

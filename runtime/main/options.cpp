@@ -54,6 +54,21 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
         error = "--backend must be window, osmesa or egl, got '" + o.backend + "'";
         return false;
       }
+    } else if (a == "--renderer") {
+      if (!need(o.renderer)) return false;
+      if (o.renderer != "cpu" && o.renderer != "gl") {
+        error = "--renderer must be cpu or gl, got '" + o.renderer + "'";
+        return false;
+      }
+    } else if (a == "--samples") {
+      std::string v;
+      if (!need(v)) return false;
+      long n;
+      if (!parseWholeNumber(v, n) || (n != 1 && n != 2 && n != 4 && n != 8)) {
+        error = "--samples needs 1, 2, 4 or 8, got '" + v + "'";
+        return false;
+      }
+      o.samples = int(n);
     } else if (a == "--out") {
       if (!need(o.out)) return false;
       if (o.out.empty()) { error = "--out needs a file name"; return false; }
@@ -84,6 +99,10 @@ options:
   --backend B        window, osmesa or egl (default: a window if a display works, else
                      OSMesa, else EGL surfaceless, opened when a frame first needs GL:
                      frames of spheres are drawn on the CPU; also the environment P3D_BACKEND)
+  --renderer R       cpu or gl: which renderer draws (cpu: every frame on the CPU,
+                     headless; no GL library is loaded)
+  --samples N        1, 2, 4 or 8 samples a pixel, whatever smooth() asks (for tests and
+                     benchmarks; GL may round up: llvmpipe has 1 and 4)
   --frames N         run N frames of draw(), then exit (headless default: 60, or up to
                      the last event of --events)
   --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)
@@ -105,7 +124,9 @@ options:
   --frame-log FILE   for benchmarks: one line per drawn frame, 'frame=N mouseX=X mouseY=Y
                      start_ns=S end_ns=E' (before draw(), after the frame is shown; system
                      clock, as 'date +%s%N')
-  --stats            print 'stats: frames=N startup_ms=S median_ms=M p90_ms=P' at exit
+  --stats            print 'stats: frames=N startup_ms=S median_ms=M p90_ms=P' at exit,
+                     and 'stages: api_ms=A vertex_ms=V raster_ms=R resolve_ms=Q' (medians
+                     of the CPU renderer's stages; api is the rest of the frame)
   --counters         print triangles and draw calls of the last frame at exit
   --help             this text
 

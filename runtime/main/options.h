@@ -8,6 +8,8 @@ struct Options {
   bool help = false;
   bool headless = false;   // --headless: never open a window
   std::string backend;     // --backend window|osmesa|egl (or P3D_BACKEND); "" = default order
+  std::string renderer;    // --renderer cpu|gl; "" = the default
+  int samples = 0;         // --samples N (1, 2, 4, 8): overrides smooth() (tests, benchmarks); 0 = the sketch's
   long frames = -1;        // --frames N: draw() N times, then exit (-1: not given)
   bool hasMouse = false;   // --mouse X,Y: the mouse position from the start
   int mouseX = 0, mouseY = 0;

@@ -30,6 +30,7 @@ __attribute__((weak)) void mouseDragged();
 #include "../core/input.h"
 #include "../core/message.h"
 #include "../platform/platform.h"
+#include "../render/cpu/cpu_renderer.h"
 #include "../render/gl_renderer.h"
 #include "options.h"
 #include "pacing.h"
@@ -174,8 +175,23 @@ int main(int argc, char** argv) {
     err.clear();
     return nullptr;
   };
+  // --renderer cpu: the CPU renderer (render/cpu), headless; a window still needs the GL
+  // renderer until the present step shows the CPU's picture.
+  const bool cpuRenderer = opt.renderer == "cpu" && headless;
+  if (opt.renderer == "cpu" && !headless)
+    notice(name + ": --renderer cpu draws headless only for now; drawing this window with GL");
+  const char* floats = std::getenv("P3D_FLOAT_TARGETS");
+  const bool floatTargets = floats && std::string(floats) == "1";
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
     std::string err;
+    if (opt.samples > 0) samples = opt.samples;
+    if (cpuRenderer) {
+      CpuRendererOptions o;
+      o.floatTargets = floatTargets;
+      auto r = createCpuRenderer(w, h, samples, o, err);
+      if (!r) notice(name + ": " + err);
+      return r;
+    }
     auto open = [&, w, h](std::string& e) { return openContext(w, h, e); };
     auto r = createGLRenderer(open, lazyContext, w, h, samples, err);
     if (!r && !err.empty()) notice(name + ": " + err);
@@ -215,6 +231,7 @@ int main(int argc, char** argv) {
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;
+  std::vector<double> stageMs[4];  // api, vertex, raster, resolve (--stats)
   double startupMs = -1;
   bool saveFailed = false;
   size_t nextEvent = 0;
@@ -269,7 +286,13 @@ int main(int argc, char** argv) {
                      ::mouseY, startNs, wallNs());
         std::fflush(frameLog);  // read while the sketch runs
       }
-      if (opt.stats) frameMs.push_back(msSince(t0));  // 8 bytes a frame: only when asked for
+      if (opt.stats) {  // 40 bytes a frame: only when asked for
+        const double ms = msSince(t0);
+        const FrameCounters& k = c.renderer->counters;
+        frameMs.push_back(ms);
+        stageMs[0].push_back(ms - k.vertexMs - k.rasterMs - k.resolveMs);
+        stageMs[1].push_back(k.vertexMs), stageMs[2].push_back(k.rasterMs), stageMs[3].push_back(k.resolveMs);
+      }
       if (startupMs < 0) startupMs = msSince(gProcessStart);
       for (const std::string& p : saves) saveTo(p);
       if (outEveryFrame) saveTo(out);
@@ -301,6 +324,9 @@ int main(int argc, char** argv) {
   if (opt.stats)
     std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
                 startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+  if (opt.stats)
+    std::printf("stages: api_ms=%.3f vertex_ms=%.3f raster_ms=%.3f resolve_ms=%.3f\n", percentile(stageMs[0], 0.5),
+                percentile(stageMs[1], 0.5), percentile(stageMs[2], 0.5), percentile(stageMs[3], 0.5));
   if (opt.counters && c.renderer)
     std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
                 lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,

@@ -1,3 +1,6 @@
+# The benchmark scenes (scenes/*.cpp, each with its Processing Java twin scenes/*.pde for
+# processing.js): each becomes build/bin/<name>, like a sketch.
+p3d_add_sketches(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 # Benchmarks: they print tables and assert nothing (never a timed test).
 add_executable(bench_sketches bench_sketches.cpp)
 add_dependencies(bench_sketches ${P3D_CHAPTER_SKETCHES} all_models fig13_05_cook_torrance_metals)

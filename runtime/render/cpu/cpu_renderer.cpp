@@ -1,0 +1,199 @@
+// cpu_renderer.cpp - see cpu_renderer.h: the frame, its two stages, and the picture.
+//
+// draw() runs the vertex stage at once (geometry.cpp): the triangles land in the frame, listed
+// per 64x64 tile. Nothing is rasterised until the picture is needed (endFrame(), readPixels());
+// then both threads take tiles in turn and each tile draws its list in order (raster.cpp), its
+// samples in cache from the clear to the resolve.
+#include "cpu_renderer.h"
+
+#include <chrono>
+#include <cstring>
+
+#include "../../core/message.h"
+#include "batch.h"
+#include "geometry.h"
+#include "raster.h"
+#include "simd.h"
+#include "workers.h"
+
+namespace p3d {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+constexpr double kBufferBudgetMiB = 1024;    // as the GL renderer's buffers
+constexpr size_t kMaxFrameTriangles = 1 << 21;  // then the frame so far is drawn (memory stays bounded)
+
+class CpuRenderer final : public Renderer {
+ public:
+  CpuRenderer() : batch_([this](const DrawCall& dc) { drawImmediate(dc); }) {}
+
+  bool init(int w, int h, int samples, const CpuRendererOptions& o, std::string& error) {
+    w_ = w, h_ = h;
+    samples = samples <= 1 ? 1 : samples == 2 ? 2 : samples <= 4 ? 4 : 8;
+    // Colour (4 or 16 bytes) and depth (4) a sample, the picture a pixel: the GL renderer's sum.
+    const double colourBytes = o.floatTargets ? 16.0 : 4.0;
+    const double mib = double(w) * h * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
+    const std::string call = "size(" + std::to_string(w) + ", " + std::to_string(h) + ")";
+    if (samples > 1 && mib > kBufferBudgetMiB) {
+      warnOnce("size:samples", call + ": multisampling would need at least " + std::to_string(long(mib)) +
+                                   " MB of buffers; drawing without it (as noSmooth())");
+      samples = 1;
+    }
+    if (!cpu::allocateTargets(targets_, w, h, cpu::standardPattern(samples), o.floatTargets)) {
+      error = call + ": could not allocate a " + std::to_string(w) + "x" + std::to_string(h) +
+              " framebuffer (out of memory)";
+      return false;
+    }
+    frame_.bins.assign(size_t(targets_.tiles()), {});
+    geometry_.init(w, h, targets_.pattern, workers_);
+    return true;
+  }
+
+  void beginFrame(bool clearColor, glm::vec4 color) override {
+    if (clearColor) clear(color);
+    else command({cpu::Command::ClearDepth, glm::vec4(0)});
+  }
+
+  void clear(glm::vec4 c) override {
+    batch_.flush();
+    // A clear hides everything before it: those tiles' lists start again.
+    for (auto& b : frame_.bins) b.clear();
+    command({cpu::Command::ClearAll, c});
+  }
+
+  void draw(const DrawCall& dc) override {
+    if (dc.immediate) {  // beginShape(), line(), point(): batched as P3D batches them
+      batch_.add(dc, counters);
+      return;
+    }
+    batch_.flush();
+    counters.drawCalls++;
+    const auto start = Clock::now();
+    if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) {
+      geometry_.fill(dc, frame_);
+      counters.triangles += dc.mesh->triangleCount();
+    }
+    if (dc.material.hasStroke && dc.strokeMesh && !dc.strokeMesh->lines.empty()) geometry_.meshLines(dc, frame_);
+    counters.vertexMs += msSince(start);
+    bounded();
+  }
+
+  void drawGlyphs(const GlyphBatch& b) override {
+    batch_.flush();
+    if (!b.atlas || b.vertices.empty() || b.atlas->alpha.empty()) return;
+    // The atlas is read when the tile is drawn: if new glyphs went into it since this frame's
+    // last text, the text before them is drawn first (the old texels are unchanged, but a
+    // glyph's filtered border could read a neighbour's new ones).
+    if (glyphsPending_ && atlasVersion_ != b.atlas->version) flush();
+    atlasVersion_ = b.atlas->version;
+    glyphsPending_ = true;
+    counters.drawCalls++;
+    counters.triangles += long(b.vertices.size() / 15);
+    const auto start = Clock::now();
+    geometry_.glyphs(b, frame_);
+    counters.vertexMs += msSince(start);
+    bounded();
+  }
+
+  bool readPixels(Image& out) override {
+    flush();
+    out.width = w_, out.height = h_;
+    out.rgba.resize(size_t(w_) * size_t(h_) * 4);
+    for (int y = 0; y < h_; y++)  // picture rows are GL's (bottom first); images are top-down
+      std::memcpy(&out.rgba[size_t(y) * size_t(w_) * 4], &targets_.picture8[size_t(h_ - 1 - y) * size_t(w_)],
+                  size_t(w_) * 4);
+    return true;
+  }
+
+  bool readPixelsFloat(FloatImage& out) override {
+    flush();
+    out.width = w_, out.height = h_;
+    out.rgb.resize(size_t(w_) * size_t(h_) * 3);
+    for (int y = 0; y < h_; y++)
+      for (int x = 0; x < w_; x++) {
+        const size_t src = size_t(h_ - 1 - y) * size_t(w_) + size_t(x), dst = size_t(y) * size_t(w_) + size_t(x);
+        for (int ch = 0; ch < 3; ch++)
+          out.rgb[dst * 3 + size_t(ch)] = targets_.floats ? targets_.pictureF[src * 4 + size_t(ch)]
+                                                          : float((targets_.picture8[src] >> (8 * ch)) & 255) / 255.0f;
+      }
+    return true;
+  }
+
+  void endFrame() override { flush(); }
+
+  int samples() const override { return targets_.pattern.count; }
+  std::string description() const override {
+    return "CPU renderer (" + std::string(cpu::Lanes::name) + ", " + std::to_string(workers_.threads()) +
+           " threads), " + std::to_string(targets_.pattern.count) + "x MSAA";
+  }
+
+ private:
+  void command(const cpu::Command& c) {
+    batch_.flush();
+    const uint32_t entry = cpu::kCommand | uint32_t(frame_.commands.size());
+    frame_.commands.push_back(c);
+    for (auto& b : frame_.bins) b.push_back(entry);
+  }
+
+  // beginShape() shapes as the batch hands them over: fills, then points, then lines (P3D's
+  // flush order).
+  void drawImmediate(const DrawCall& dc) {
+    const auto start = Clock::now();
+    const ImmediateGeometry& g = *dc.immediate;
+    if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) geometry_.fill(dc, frame_);
+    if (g.pointCount() > 0) geometry_.points(dc, frame_);
+    if (g.segmentCount() > 0) geometry_.strokes(dc, frame_);
+    counters.vertexMs += msSince(start);
+    bounded();
+  }
+
+  void bounded() {
+    if (frame_.triangles.size() > kMaxFrameTriangles) flush();
+  }
+
+  // Every tile draws its list and resolves; two threads take tiles in turn.
+  void flush() {
+    batch_.flush();
+    if (frame_.empty()) return;
+    const auto start = Clock::now();
+    double busy[2][2] = {};  // per thread: raster, resolve (ms)
+    workers_.forEach(size_t(targets_.tiles()), [&](size_t tile, int thread) {
+      const auto t0 = Clock::now();
+      cpu::rasterTile(frame_, targets_, int(tile));
+      const auto t1 = Clock::now();
+      cpu::resolveTile(targets_, int(tile));
+      busy[thread][0] += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      busy[thread][1] += msSince(t1);
+    });
+    // The wall time, shared between the two stages as the threads spent it.
+    const double wall = msSince(start), raster = busy[0][0] + busy[1][0], resolve = busy[0][1] + busy[1][1];
+    const double share = raster + resolve > 0 ? resolve / (raster + resolve) : 0;
+    counters.rasterMs += wall * (1 - share);
+    counters.resolveMs += wall * share;
+    frame_.reset();
+    glyphsPending_ = false;
+  }
+
+  int w_ = 0, h_ = 0;
+  cpu::Workers workers_;
+  cpu::Targets targets_;
+  cpu::Frame frame_;
+  cpu::Geometry geometry_;
+  cpu::ImmediateBatch batch_;
+  uint64_t atlasVersion_ = 0;
+  bool glyphsPending_ = false;  // text in the frame not drawn yet
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
+                                            std::string& error) {
+  auto r = std::make_unique<CpuRenderer>();
+  if (!r->init(width, height, samples, options, error)) return nullptr;
+  return r;
+}
+
+}  // namespace p3d

@@ -1,0 +1,26 @@
+// cpu_renderer.h - the CPU renderer: every frame the API can make, drawn without GL (contract C2).
+//
+// A Renderer of its own (core/renderer.h). It draws as P3D's GL path draws on llvmpipe, which
+// the tests hold it to: the same coverage sample for sample, colours within a level. How a
+// pixel is made, stage by stage: geometry.h (vertices to window-space triangles), raster.h
+// (tiles of samples: coverage, depth, colour, blending, resolve), batch.h (shapes collected
+// as P3D collects them). It never loads or calls a GL library.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "../../core/renderer.h"
+
+namespace p3d {
+
+struct CpuRendererOptions {
+  bool floatTargets = false;  // colours kept as floats (P3D_FLOAT_TARGETS=1): readPixelsFloat() unrounded
+};
+
+// A width x height renderer with `samples` per pixel (1, 2, 4 or 8; others round up, above 8
+// to 8; Processing's default is 2). Past 1 GB of buffers it draws single-sampled, with the
+// message the GL renderer gives. nullptr and `error` when the buffers cannot be allocated.
+std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
+                                            std::string& error);
+
+}  // namespace p3d
