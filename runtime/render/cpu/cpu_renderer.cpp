@@ -162,7 +162,7 @@ class CpuRenderer final : public Renderer {
     double busy[2][2] = {};  // per thread: raster, resolve (ms)
     workers_.forEach(size_t(targets_.tiles()), [&](size_t tile, int thread) {
       const auto t0 = Clock::now();
-      cpu::rasterTile(frame_, targets_, int(tile));
+      cpu::rasterTile(frame_, targets_, int(tile), scratch_[thread]);
       const auto t1 = Clock::now();
       cpu::resolveTile(targets_, int(tile));
       busy[thread][0] += std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -181,6 +181,7 @@ class CpuRenderer final : public Renderer {
   cpu::Workers workers_;
   cpu::Targets targets_;
   cpu::Frame frame_;
+  cpu::TileScratch scratch_[2];  // per thread
   cpu::Geometry geometry_;
   cpu::ImmediateBatch batch_;
   uint64_t atlasVersion_ = 0;

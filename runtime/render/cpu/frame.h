@@ -113,6 +113,7 @@ struct Targets {
   enum : uint8_t { kColourCleared = 1, kDepthCleared = 2 };
   std::vector<uint8_t> blockState;  // tiles x kBlocksPerTile
   std::vector<float> blockZmax;     // tiles x kBlocksPerTile: no depth in the block is larger
+  std::vector<float> blockZmin;     // tiles x kBlocksPerTile: no depth in the block is smaller
   std::vector<glm::vec4> clearColour;  // per tile: its last clear
   std::vector<uint8_t> dirty;          // per tile: changed since its last resolve
   // The resolved picture, GL rows (bottom first): RGBA8, and RGBA floats with float targets.

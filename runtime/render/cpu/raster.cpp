@@ -18,8 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <new>
-#include <cstdlib>
 
 #include "simd.h"
 
@@ -51,6 +51,7 @@ bool allocateTargets(Targets& t, int width, int height, const SamplePattern& pat
     t.depth.assign(planes * t.planeSize(), 1.0f);
     t.blockState.assign(size_t(t.tiles()) * kBlocksPerTile, 0);
     t.blockZmax.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
+    t.blockZmin.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
     t.clearColour.assign(size_t(t.tiles()), glm::vec4(0));
     t.dirty.assign(size_t(t.tiles()), 0);
     t.picture8.assign(size_t(width) * size_t(height), 0u);
@@ -64,6 +65,8 @@ bool allocateTargets(Targets& t, int width, int height, const SamplePattern& pat
 
 namespace {
 
+constexpr uint32_t kNone = ~0u;  // a sample no deferred triangle shows in
+
 float unit(float c) { return std::min(1.0f, std::max(0.0f, c)); }  // NaN -> 0, as a colour buffer stores it
 uint32_t pack8(glm::vec4 c) {
   auto q = [](float v) { return uint32_t(unit(v) * 255.0f + 0.5f); };
@@ -76,30 +79,19 @@ uint32_t pack8(glm::vec4 c) {
 // Q = (256 px + sx, 256 py + sy):  E = dy (Qx - Xk) - dx (Qy - Yk) + bias, with bias = -1 for
 // the edges that may not keep a sample lying exactly on them (right and bottom edges).
 struct Edge {
-  int64_t C = 0, A = 0, B = 0;
-  int64_t off[kMaxSamples] = {};
-  int64_t offMin = 0, offMax = 0;
+  int64_t C, A, B;
+  int64_t off[kMaxSamples];
+  int64_t offMin, offMax;
   int64_t at(int px, int py) const { return C + A * px + B * py; }
 };
 
-// One triangle set up for one tile.
-struct Setup {
-  const RasterVertex* v[3];
-  const float* attr[3];
-  const DrawState* state;
+// One triangle's coverage and depth, set up for one tile.
+struct CoverSetup {
   Edge edge[3];
-  bool back;                  // a back face (walked with corners 1 and 2 swapped)
-  bool small;                 // every edge under 2048 px (|dx| + |dy|): a block's values fit in int32
-  int px0, px1, py0, py1;     // the pixels it can touch (inclusive), within the tile
-  float ox, oy;               // corner 0's window position: planes are relative to it
-  float z0, zx, zy;           // depth plane: z = z0 + zx (X - ox) + zy (Y - oy)
-  float zMin;                 // the smallest corner depth
-  // The perspective-correct planes (set up when the first pixel needs a colour): per
-  // attribute a, a/w as plane[a]; 1/w as plane[n]. See interpolate().
-  bool planesReady = false;
-  bool edgeOn = false;        // no area in the unsnapped positions: every pixel takes the mean
-  float pa[kMaxAttributes + 1], pb[kMaxAttributes + 1], pc[kMaxAttributes + 1];
-  float mean[kMaxAttributes];
+  bool small;              // every edge under 2048 px (|dx| + |dy|): a block's values fit in int32
+  int px0, px1, py0, py1;  // the pixels it can touch (inclusive), within the tile
+  float z0, zx, zy;        // depth plane: z = z0 + zx (X - ox) + zy (Y - oy)
+  float zMin, zMax;        // the smallest and largest corner depth
 };
 
 template <class L, int S, bool Float>
@@ -108,7 +100,7 @@ class TileRaster {
   using I4 = typename L::I4;
 
  public:
-  TileRaster(const Frame& f, Targets& t, int tile) : f_(f), t_(t), tile_(tile) {
+  TileRaster(const Frame& f, Targets& t, int tile, TileScratch& scratch) : f_(f), t_(t), tile_(tile), x_(scratch) {
     x0_ = (tile % t.tilesX) * kTile, y0_ = (tile / t.tilesX) * kTile;
     for (int s = 0; s < S; s++) {
       if (Float) {
@@ -122,13 +114,30 @@ class TileRaster {
     }
     blockState_ = &t.blockState[size_t(tile) * kBlocksPerTile];
     blockZmax_ = &t.blockZmax[size_t(tile) * kBlocksPerTile];
+    blockZmin_ = &t.blockZmin[size_t(tile) * kBlocksPerTile];
+    if (x_.ids.size() < size_t(S) * t.planeSize()) x_.ids.assign(size_t(S) * t.planeSize(), kNone);
+    for (int s = 0; s < S; s++) ids_[s] = &x_.ids[size_t(s) * t.planeSize()];
+    x_.setups.clear();
+    x_.planes.clear();
   }
 
   void run() {
     for (uint32_t entry : f_.bins[size_t(tile_)]) {
-      if (entry & kCommand) command(f_.commands[entry & ~kCommand]);
-      else rasterTriangle(f_.triangles[entry]);
+      if (entry & kCommand) {
+        shadeVisible();
+        command(f_.commands[entry & ~kCommand]);
+        continue;
+      }
+      const Triangle& tri = f_.triangles[entry];
+      const DrawState& st = f_.states[tri.state];
+      // Opaque fills only record which triangle each sample shows; the rest (translucent,
+      // text, round points: the colour decides what is written) are shaded as they come.
+      const bool deferred = !st.blend && !st.roundPoints && st.shading != Shading::Glyph;
+      if (!deferred) shadeVisible();
+      else if (x_.setups.size() >= (1u << 20)) shadeVisible();
+      rasterTriangle(tri, deferred);
     }
+    shadeVisible();
   }
 
  private:
@@ -137,7 +146,7 @@ class TileRaster {
     const uint8_t bits = c.kind == Command::ClearAll ? Targets::kColourCleared | Targets::kDepthCleared
                                                      : Targets::kDepthCleared;
     if (c.kind == Command::ClearAll) t_.clearColour[size_t(tile_)] = c.colour, t_.dirty[size_t(tile_)] = 1;
-    for (int b = 0; b < kBlocksPerTile; b++) blockState_[b] |= bits, blockZmax_[b] = 1.0f;
+    for (int b = 0; b < kBlocksPerTile; b++) blockState_[b] |= bits, blockZmax_[b] = blockZmin_[b] = 1.0f;
   }
 
   // A block's cleared colour and depth written out before anything is drawn into it.
@@ -163,20 +172,23 @@ class TileRaster {
   }
 
   // --- rasterisation: the triangle's edge functions for this tile ---
-  void rasterTriangle(const Triangle& tri) {
-    Setup su;
+  void rasterTriangle(const Triangle& tri, bool deferred) {
+    ShadeSetup ss;
     const DrawState& st = f_.states[tri.state];
-    su.state = &st;
-    su.back = tri.back;
+    ss.state = &st;
+    ss.back = tri.back;
     const uint32_t side = tri.back && st.twoSided ? uint32_t(st.attributes) : 0;
     int order[3] = {0, 1, 2};
     if (tri.back) std::swap(order[1], order[2]);  // counter-clockwise: walk it the other way
     for (int k = 0; k < 3; k++) {
-      su.v[k] = &f_.vertices[tri.v[order[k]]];
-      su.attr[k] = &f_.attributes[su.v[k]->attr + side];
+      ss.v[k] = &f_.vertices[tri.v[order[k]]];
+      ss.attr[k] = &f_.attributes[ss.v[k]->attr + side];
     }
+    ss.ox = ss.v[0]->x, ss.oy = ss.v[0]->y;
+
+    CoverSetup cs;
     int64_t X[3], Y[3];
-    for (int k = 0; k < 3; k++) X[k] = su.v[k]->sx, Y[k] = su.v[k]->sy;
+    for (int k = 0; k < 3; k++) X[k] = ss.v[k]->sx, Y[k] = ss.v[k]->sy;
     // The pixels whose samples can be inside: rows py with a sample between the lowest and
     // highest corner (py * 256 + sy in [minY, maxY]), likewise columns; an arithmetic shift
     // is a floor.
@@ -187,20 +199,20 @@ class TileRaster {
       maxSy = std::max(maxSy, pat.y[s]);
     const int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
     const int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
-    su.px0 = int(std::max<int64_t>(x0_, -((maxSx - minX) >> 8)));
-    su.px1 = int(std::min<int64_t>(std::min(x0_ + kTile, t_.width) - 1, (maxX - minSx) >> 8));
-    su.py0 = int(std::max<int64_t>(y0_, -((maxSy - minY) >> 8)));
-    su.py1 = int(std::min<int64_t>(std::min(y0_ + kTile, t_.height) - 1, (maxY - minSy) >> 8));
-    if (su.px0 > su.px1 || su.py0 > su.py1) return;
+    cs.px0 = int(std::max<int64_t>(x0_, -((maxSx - minX) >> 8)));
+    cs.px1 = int(std::min<int64_t>(std::min(x0_ + kTile, t_.width) - 1, (maxX - minSx) >> 8));
+    cs.py0 = int(std::max<int64_t>(y0_, -((maxSy - minY) >> 8)));
+    cs.py1 = int(std::min<int64_t>(std::min(y0_ + kTile, t_.height) - 1, (maxY - minSy) >> 8));
+    if (cs.px0 > cs.px1 || cs.py0 > cs.py1) return;
 
-    su.small = true;
+    cs.small = true;
     for (int k = 0; k < 3; k++) {
       const int j = (k + 1) % 3;
       const int64_t dx = X[j] - X[k], dy = Y[j] - Y[k];
       // GL's fill rule (as llvmpipe applies it, y up): a sample exactly on an edge belongs to
       // the triangle for a left edge (going up, dy > 0) or a top edge (horizontal, going right).
       const int64_t bias = (dy > 0 || (dy == 0 && dx > 0)) ? 0 : -1;
-      Edge& e = su.edge[k];
+      Edge& e = cs.edge[k];
       e.A = dy * kSubpixel;
       e.B = -dx * kSubpixel;
       e.C = -dy * X[k] + dx * Y[k] + bias;
@@ -209,191 +221,332 @@ class TileRaster {
         e.off[s] = dy * pat.x[s] - dx * pat.y[s];
         e.offMin = std::min(e.offMin, e.off[s]), e.offMax = std::max(e.offMax, e.off[s]);
       }
-      if (std::abs(dx) + std::abs(dy) >= (int64_t(1) << 19)) su.small = false;
+      if (std::abs(dx) + std::abs(dy) >= (int64_t(1) << 19)) cs.small = false;
     }
 
     // Depth: window z is linear in screen space (no perspective division), a plane through
     // the three corners, evaluated at each sample.
-    const RasterVertex &a = *su.v[0], &b = *su.v[1], &c = *su.v[2];
-    su.ox = a.x, su.oy = a.y;
     {
+      const RasterVertex &a = *ss.v[0], &b = *ss.v[1], &c = *ss.v[2];
       const double ux = double(b.x) - a.x, uy = double(b.y) - a.y, wx = double(c.x) - a.x, wy = double(c.y) - a.y;
       const double det = ux * wy - uy * wx;
       const double dzb = double(b.z) - a.z, dzc = double(c.z) - a.z;
-      su.z0 = a.z;
-      su.zx = det != 0.0 ? float((dzb * wy - dzc * uy) / det) : 0.0f;
-      su.zy = det != 0.0 ? float((dzc * ux - dzb * wx) / det) : 0.0f;
-      su.zMin = std::min({a.z, b.z, c.z});
+      cs.z0 = a.z;
+      cs.zx = det != 0.0 ? float((dzb * wy - dzc * uy) / det) : 0.0f;
+      cs.zy = det != 0.0 ? float((dzc * ux - dzb * wx) / det) : 0.0f;
+      cs.zMin = std::min({a.z, b.z, c.z}), cs.zMax = std::max({a.z, b.z, c.z});
     }
 
-    const int bx0 = (su.px0 - x0_) / kBlock, bx1 = (su.px1 - x0_) / kBlock;
-    const int by0 = (su.py0 - y0_) / kBlock, by1 = (su.py1 - y0_) / kBlock;
-    for (int by = by0; by <= by1; by++)
-      for (int bx = bx0; bx <= bx1; bx++) rasterBlock(su, bx, by);
+    uint32_t id = kNone;
+    if (deferred) {
+      id = uint32_t(x_.setups.size());
+      x_.setups.push_back(ss);
+    }
+    // The blocks over the triangle's pixels: per edge, E at each block's corner (stepping by
+    // 8A, 8B) and its smallest and largest offsets over a whole block's samples; the depth
+    // plane likewise, with a margin for its float evaluation.
+    const int bx0 = (cs.px0 - x0_) / kBlock, bx1 = (cs.px1 - x0_) / kBlock;
+    const int by0 = (cs.py0 - y0_) / kBlock, by1 = (cs.py1 - y0_) / kBlock;
+    BlockStep b;
+    for (int k = 0; k < 3; k++) {
+      const Edge& e = cs.edge[k];
+      b.hiOff[k] = e.offMax + std::max<int64_t>(0, 7 * e.A) + std::max<int64_t>(0, 7 * e.B);
+      b.loOff[k] = e.offMin + std::min<int64_t>(0, 7 * e.A) + std::min<int64_t>(0, 7 * e.B);
+    }
+    const double zx = cs.zx, zy = cs.zy;
+    b.zLo = std::min(0.0, 8 * zx) + std::min(0.0, 8 * zy), b.zHi = std::max(0.0, 8 * zx) + std::max(0.0, 8 * zy);
+    const double spanX = std::max(std::fabs(cs.px0 - double(ss.ox)), std::fabs(cs.px1 + 8.0 - ss.ox));
+    const double spanY = std::max(std::fabs(cs.py0 - double(ss.oy)), std::fabs(cs.py1 + 8.0 - ss.oy));
+    b.zMargin = 1e-6 * (std::fabs(double(cs.z0)) + std::fabs(zx) * spanX + std::fabs(zy) * spanY);
+    for (int by = by0; by <= by1; by++) {
+      const int pyb = y0_ + by * kBlock;
+      for (int k = 0; k < 3; k++) b.E[k] = cs.edge[k].at(x0_ + bx0 * kBlock, pyb);
+      b.z = cs.z0 + zx * (x0_ + bx0 * kBlock - double(ss.ox)) + zy * (pyb - double(ss.oy));
+      for (int bx = bx0; bx <= bx1; bx++) {
+        rasterBlock(cs, ss, id, bx, by, b);
+        for (int k = 0; k < 3; k++) b.E[k] += kBlock * cs.edge[k].A;
+        b.z += kBlock * zx;
+      }
+    }
   }
+
+  // Per edge, E at the current block's lower-left pixel (sample offset 0) and its extremes over
+  // a block; the depth plane there and its extremes.
+  struct BlockStep {
+    int64_t E[3], hiOff[3], loOff[3];
+    double z, zLo, zHi, zMargin;
+  };
 
   // --- one 8x8 block: accepted, rejected, or tested sample by sample ---
   enum class Cover { Outside, Inside, Partial };
-  // Per edge, the smallest and largest E over the block's rectangle of pixels [c0, c1] x
-  // [r0, r1] and every sample: E is linear, so its extremes lie at the rectangle's corners.
-  Cover classifyBlock(const Setup& su, int c0, int c1, int r0, int r1, bool straddles[3]) const {
+  // Per edge, the smallest and largest E over the block's samples (E is linear, so its
+  // extremes lie at the block's corners).
+  static Cover classifyBlock(const BlockStep& b, bool straddles[3]) {
     bool inside = true;
     for (int k = 0; k < 3; k++) {
-      const Edge& e = su.edge[k];
-      const int64_t base = e.at(c0, r0);
-      const int64_t ax = e.A * (c1 - c0), by = e.B * (r1 - r0);
-      const int64_t hi = base + e.offMax + std::max<int64_t>(0, ax) + std::max<int64_t>(0, by);
-      const int64_t lo = base + e.offMin + std::min<int64_t>(0, ax) + std::min<int64_t>(0, by);
-      if (hi < 0) return Cover::Outside;  // every sample outside this edge
-      straddles[k] = lo < 0;
+      if (b.E[k] + b.hiOff[k] < 0) return Cover::Outside;  // every sample outside this edge
+      straddles[k] = b.E[k] + b.loOff[k] < 0;
       inside = inside && !straddles[k];
     }
     return inside ? Cover::Inside : Cover::Partial;
   }
 
-  // The coarse depth test: the triangle's nearest depth over the block (its plane at the
-  // rectangle's corners, no nearer than its nearest corner, less a margin for float rounding)
-  // against the block's farthest stored depth. Strictly behind: no sample can pass LEQUAL.
-  bool coarseDepthTest(const Setup& su, int c0, int c1, int r0, int r1, int block) const {
-    const double X0 = c0 - su.ox, X1 = c1 + 1.0 - su.ox, Y0 = r0 - su.oy, Y1 = r1 + 1.0 - su.oy;
-    const double zx = su.zx, zy = su.zy;
-    const double nearest = su.z0 + std::min(zx * X0, zx * X1) + std::min(zy * Y0, zy * Y1);
-    const double margin = 1e-6 * (std::fabs(double(su.z0)) + std::max(std::fabs(zx * X0), std::fabs(zx * X1)) +
-                                  std::max(std::fabs(zy * Y0), std::fabs(zy * Y1)));
-    const double zmin = std::max(nearest, double(su.zMin)) - margin;
-    return !(zmin > blockZmax_[block]);
+  // The coarse depth tests. The triangle's depth over the block lies between its plane's
+  // extremes at the block's corners (and its own corners' depths), less or more a margin for
+  // float rounding. Strictly behind the block's farthest stored depth: no sample can pass
+  // LEQUAL (the block is skipped). No farther than the nearest stored depth: every sample it
+  // covers passes (no depth need be read).
+  enum class Depth { Behind, Test, InFront };
+  struct DepthBounds {
+    float nearest, farthest;
+  };
+  static DepthBounds depthBounds(const CoverSetup& cs, const BlockStep& b) {
+    return {float(std::max(b.z + b.zLo, double(cs.zMin)) - b.zMargin),
+            float(std::min(b.z + b.zHi, double(cs.zMax)) + b.zMargin)};
+  }
+  Depth coarseDepthTest(const DepthBounds& z, int block) const {
+    if (z.nearest > blockZmax_[block]) return Depth::Behind;
+    if (z.farthest <= blockZmin_[block]) return Depth::InFront;
+    return Depth::Test;
   }
 
-  void rasterBlock(Setup& su, int bx, int by) {
-    const DrawState& st = *su.state;
-    // The block's pixels the triangle can touch, widened to whole groups of 4 columns.
-    const int pxb = x0_ + bx * kBlock, pyb = y0_ + by * kBlock;
-    const int c0 = std::max(su.px0, pxb) & ~3, c1 = std::min(su.px1, pxb + kBlock - 1) | 3;
-    const int r0 = std::max(su.py0, pyb), r1 = std::min(su.py1, pyb + kBlock - 1);
+  void rasterBlock(const CoverSetup& cs, ShadeSetup& ss, uint32_t id, int bx, int by, const BlockStep& b) {
+    const DrawState& st = *ss.state;
     bool straddles[3];
-    const Cover cover = classifyBlock(su, c0, c1, r0, r1, straddles);
+    const Cover cover = classifyBlock(b, straddles);
     if (cover == Cover::Outside) return;
     const int block = by * (kTile / kBlock) + bx;
-    if (!getenv("NOCOARSE") && st.depthTest && !(blockState_[block] & Targets::kDepthCleared) && !coarseDepthTest(su, c0, c1, r0, r1, block))
-      return;
+    const DepthBounds bounds = depthBounds(cs, b);
+    const Depth depth = st.depthTest ? coarseDepthTest(bounds, block) : Depth::InFront;
+    if (depth == Depth::Behind) return;
+    const bool testEach = depth == Depth::Test;
     materialise(block);
     t_.dirty[size_t(tile_)] = 1;
-
+    // The block's pixels the triangle can touch, widened to whole groups of 4 columns.
+    const int pxb = x0_ + bx * kBlock, pyb = y0_ + by * kBlock;
+    const int c0 = std::max(cs.px0, pxb) & ~3, c1 = std::min(cs.px1, pxb + kBlock - 1) | 3;
+    const int r0 = std::max(cs.py0, pyb), r1 = std::min(cs.py1, pyb + kBlock - 1);
     // Straddling edges as 32-bit lanes: at lane j of the group at column c, row r, sample s:
     //   E = rowE[k][s] + A (c - c0 + j), stepping by 4A a group, B a row. Edges the whole block
     // is inside contribute 0 (their values may not fit in 32 bits; they cannot say "outside").
-    I4 rowE[3][S], groupStep[3], rowStep[3];
-    const bool lanes32 = cover == Cover::Partial && su.small;
+    Walk w;
+    w.c0 = c0, w.c1 = c1, w.r0 = r0, w.r1 = r1;
+    w.lanes32 = cover == Cover::Inside || cs.small;  // inside: no edge used, every lane covered
     for (int k = 0; k < 3; k++) {
-      const Edge& e = su.edge[k];
-      const bool used = lanes32 && straddles[k];
-      const int64_t base = used ? e.at(c0, r0) : 0, A = used ? e.A : 0;
+      const Edge& e = cs.edge[k];
+      const bool used = w.lanes32 && straddles[k];
+      const int64_t base = used ? b.E[k] + e.A * (c0 - pxb) + e.B * (r0 - pyb) : 0, A = used ? e.A : 0;
       for (int s = 0; s < S; s++) {
         const int64_t o = used ? base + e.off[s] : 0;
-        rowE[k][s] = L::lanesI(int32_t(o), int32_t(o + A), int32_t(o + 2 * A), int32_t(o + 3 * A));
+        w.rowE[k][s] = L::lanesI(int32_t(o), int32_t(o + A), int32_t(o + 2 * A), int32_t(o + 3 * A));
       }
-      groupStep[k] = L::splatI(int32_t(4 * A));
-      rowStep[k] = L::splatI(used ? int32_t(e.B) : 0);
+      w.groupStep[k] = L::splatI(int32_t(4 * A));
+      w.rowStep[k] = L::splatI(used ? int32_t(e.B) : 0);
     }
-    const bool full = cover == Cover::Inside && c0 == pxb && c1 == pxb + kBlock - 1 && r0 == pyb &&
-                      r1 == pyb + kBlock - 1;
-    bool allWritten = full && st.depthWrite && st.depthTest && !st.roundPoints && st.shading != Shading::Glyph;
-    float writtenMax = 0.0f;
+    if (id != kNone) {
+      dirtyX0_ = std::min(dirtyX0_, c0 - x0_), dirtyX1_ = std::max(dirtyX1_, c1 - x0_);
+      dirtyY0_ = std::min(dirtyY0_, r0 - y0_), dirtyY1_ = std::max(dirtyY1_, r1 - y0_);
+    }
+    const bool inside = cover == Cover::Inside, writeDepth = st.depthWrite && st.depthTest;
+    bool all;  // every sample of the rectangle passed
+    if (id == kNone) all = walkRows<false, false, true, false>(cs, ss, id, w, writeDepth);
+    else if (inside && !testEach) all = writeDepth ? walkRows<true, true, false, true>(cs, ss, id, w, true)
+                                                   : walkRows<true, true, false, false>(cs, ss, id, w, false);
+    else if (inside) all = walkRows<true, true, true, true>(cs, ss, id, w, writeDepth);
+    else all = walkRows<true, false, true, true>(cs, ss, id, w, writeDepth);
+    // The block's depth bounds: what was written lies within the triangle's. Where every
+    // sample of the block now holds this triangle's depth, its bound is the block's.
+    const bool full = inside && c0 == pxb && c1 == pxb + kBlock - 1 && r0 == pyb && r1 == pyb + kBlock - 1;
+    if (writeDepth) {
+      if (full && all && id != kNone) blockZmax_[block] = std::min(blockZmax_[block], bounds.farthest);
+      blockZmin_[block] = std::min(blockZmin_[block], bounds.nearest);
+    }
+  }
 
-    for (int py = r0; py <= r1; py++) {
+  // What rasterBlock() hands the walk over its rectangle's groups.
+  struct Walk {
+    int c0, c1, r0, r1;
+    bool lanes32;
+    I4 rowE[3][S], groupStep[3], rowStep[3];
+  };
+
+  // The rectangle's groups of four pixels, row by row: coverage, depth, and the write (the
+  // deferred triangle's id, or the colour now). The cases as compile-time flags, so that each
+  // loop has only its own work: `Inside` (every sample covered), `TestEach` (the depth test
+  // per sample; else every covered sample passes), `Deferred`, `WriteDepth`. Returns whether
+  // every sample passed.
+  template <bool Deferred, bool Inside, bool TestEach, bool WriteDepth>
+  bool walkRows(const CoverSetup& cs, ShadeSetup& ss, uint32_t id, Walk& w, bool writeDepth) {
+    const DrawState& st = *ss.state;
+    const F4 zx = L::splat(cs.zx), lane = L::lanes(0, 1, 2, 3);
+    F4 sampleX[S];
+    for (int s = 0; s < S; s++) sampleX[s] = L::splat(fx_[s]) + lane;
+    const I4 idLanes = L::splatI(int32_t(id)), ones = L::splatI(-1);
+    bool all = true;
+    for (int py = w.r0; py <= w.r1; py++) {
       I4 e[3][S];
-      for (int k = 0; k < 3; k++)
-        for (int s = 0; s < S; s++) e[k][s] = rowE[k][s];
-      for (int px = c0; px <= c1; px += 4) {
+      if (!Inside)
+        for (int k = 0; k < 3; k++)
+          for (int s = 0; s < S; s++) e[k][s] = w.rowE[k][s];
+      F4 rowZ[S];
+      const float dyRow = float(py) - ss.oy;
+      for (int s = 0; s < S; s++) rowZ[s] = L::splat(cs.z0 + cs.zy * (dyRow + fy_[s]));
+      const size_t rowIdx = size_t(py - y0_) * kTile - size_t(x0_);
+      for (int px = w.c0; px <= w.c1; px += 4) {
         I4 covered[S];
-        if (cover == Cover::Inside) {
-          for (int s = 0; s < S; s++) covered[s] = L::splatI(-1);
-        } else if (lanes32) {
-          for (int s = 0; s < S; s++) {
-            covered[s] = andNot(negative(e[0][s] | e[1][s] | e[2][s]), L::splatI(-1));
-            for (int k = 0; k < 3; k++) e[k][s] = e[k][s] + groupStep[k];
-          }
+        if (Inside) {
+          for (int s = 0; s < S; s++) covered[s] = ones;
         } else {
-          exactCoverage(su, px, py, covered);
+          I4 anyCovered = L::splatI(0);
+          if (w.lanes32) {
+            for (int s = 0; s < S; s++) {
+              covered[s] = andNot(negative(e[0][s] | e[1][s] | e[2][s]), ones);
+              for (int k = 0; k < 3; k++) e[k][s] = e[k][s] + w.groupStep[k];
+              anyCovered = anyCovered | covered[s];
+            }
+          } else {
+            exactCoverage(cs, px, py, covered);
+            for (int s = 0; s < S; s++) anyCovered = anyCovered | covered[s];
+          }
+          if (!bits(anyCovered)) {
+            all = false;
+            continue;
+          }
         }
-        const bool wrote = shadeGroup(su, px, py, covered, full ? &writtenMax : nullptr);
-        allWritten = allWritten && wrote;
+        const size_t idx = rowIdx + size_t(px);
+        const F4 dx = L::splat(float(px) - ss.ox);
+        F4 z[S];
+        I4 pass[S], any = L::splatI(0);
+        for (int s = 0; s < S; s++) {
+          z[s] = rowZ[s] + zx * (dx + sampleX[s]);
+          pass[s] = TestEach ? depthTest(z[s], L::load(depth_[s] + idx), covered[s]) : covered[s];
+          if (TestEach || !Inside) any = any | pass[s];
+        }
+        if ((TestEach || !Inside) && !bits(any)) {
+          all = false;
+          continue;
+        }
+        if (Deferred) {  // the samples remember the triangle
+          for (int s = 0; s < S; s++) {
+            if (Inside && !TestEach) {
+              storeI(ids_[s] + idx, idLanes);
+              if (WriteDepth) store(depth_[s] + idx, z[s]);
+              continue;
+            }
+            if (bits(pass[s]) != 15) all = false;
+            storeI(ids_[s] + idx, select(pass[s], idLanes, L::loadI(ids_[s] + idx)));
+            if (WriteDepth) store(depth_[s] + idx, select(pass[s], z[s], L::load(depth_[s] + idx)));
+          }
+          continue;
+        }
+        // Shaded now (translucent, text, round points): in draw order, blended.
+        F4 rgba[4];
+        I4 keep = ones;
+        shade(ss, px, py, bits(any), rgba, &keep);
+        const I4 packed = Float ? L::splatI(0) : pack(rgba);
+        for (int s = 0; s < S; s++) {
+          const I4 m = pass[s] & keep;
+          if (bits(m) != 15) all = false;
+          if (!bits(m)) continue;
+          writeSamples(st, s, idx, m, rgba, packed);
+          if (writeDepth) store(depth_[s] + idx, select(m, z[s], L::load(depth_[s] + idx)));
+        }
       }
-      for (int k = 0; k < 3; k++)
-        for (int s = 0; s < S; s++) rowE[k][s] = rowE[k][s] + rowStep[k];
+      if (!Inside)
+        for (int k = 0; k < 3; k++)
+          for (int s = 0; s < S; s++) w.rowE[k][s] = w.rowE[k][s] + w.rowStep[k];
     }
-    // Every sample of the block now holds this triangle's depth: its largest is the block's.
-    if (allWritten) blockZmax_[block] = writtenMax;
+    return all;
   }
 
   // Coverage of a group from 64-bit edge functions (triangles too large for 32-bit lanes).
-  void exactCoverage(const Setup& su, int px, int py, I4 covered[S]) const {
+  void exactCoverage(const CoverSetup& cs, int px, int py, I4 covered[S]) const {
     for (int s = 0; s < S; s++) {
       int32_t m[4];
       for (int j = 0; j < 4; j++) {
         bool in = true;
-        for (int k = 0; k < 3; k++) in = in && su.edge[k].at(px + j, py) + su.edge[k].off[s] >= 0;
+        for (int k = 0; k < 3; k++) in = in && cs.edge[k].at(px + j, py) + cs.edge[k].off[s] >= 0;
         m[j] = in ? -1 : 0;
       }
       covered[s] = L::lanesI(m[0], m[1], m[2], m[3]);
     }
   }
 
-  // --- the four pixels (px .. px+3, py): depth test, colour, write ---
-  // Returns whether every sample of all four was written (for the block's depth bound).
-  bool shadeGroup(Setup& su, int px, int py, const I4 covered[S], float* writtenMax) {
-    const DrawState& st = *su.state;
-    const size_t idx = size_t(py - y0_) * kTile + size_t(px - x0_);
-    const F4 dxLane = L::splat(float(px) - su.ox) + L::lanes(0, 1, 2, 3);
-    const float dyRow = float(py) - su.oy;
-    I4 pass[S], any = L::splatI(0);
-    F4 z[S];
-    for (int s = 0; s < S; s++) {
-      z[s] = L::splat(su.z0 + su.zy * (dyRow + fy_[s])) + L::splat(su.zx) * (dxLane + L::splat(fx_[s]));
-      pass[s] = st.depthTest ? depthTest(z[s], L::load(depth_[s] + idx), covered[s]) : covered[s];
-      any = any | pass[s];
-    }
-    if (!bits(any)) return false;
-
-    F4 rgba[4];
-    I4 keep = L::splatI(-1);
-    if (st.shading == Shading::Interpolated) {
-      interpolateColour(su, px, py, rgba, keep);
-    } else if (st.shading == Shading::PerPixel) {
-      phongShade(su, px, py, rgba, bits(any));
-    } else {
-      glyphColour(su, px, py, rgba, bits(any));
-    }
-    bool all = true;
-    for (int s = 0; s < S; s++) {
-      const I4 m = pass[s] & keep;
-      const int mb = bits(m);
-      all = all && mb == 15;
-      if (!mb) continue;
-      writeSamples(st, s, idx, m, rgba);
-      if (st.depthWrite && st.depthTest) {
-        const F4 old = L::load(depth_[s] + idx);
-        store(depth_[s] + idx, select(m, z[s], old));
-      }
-      if (writtenMax) *writtenMax = std::max(*writtenMax, maxLane(z[s]));
-    }
-    return all;
-  }
-
   // GL's depth test as P3D sets it (glDepthFunc(GL_LEQUAL)): a sample passes when its depth
   // is no farther than the stored one, so a surface drawn again at the same depth shows.
   static I4 depthTest(F4 z, F4 stored, I4 covered) { return covered & (z <= stored); }
 
+  // --- the deferred triangles' colours, once per pixel and triangle ---
+  // Every group of four pixels the tile's opaque triangles reached: for each triangle that
+  // shows in some of its samples, the colour at the four centres, into those samples.
+  void shadeVisible() {
+    if (x_.setups.empty()) return;
+    const I4 none = L::splatI(int32_t(kNone)), ones = L::splatI(-1);
+    for (int ly = dirtyY0_; ly <= dirtyY1_; ly++)
+      for (int lx = dirtyX0_ & ~3; lx <= dirtyX1_; lx += 4) {
+        const size_t idx = size_t(ly) * kTile + size_t(lx);
+        I4 ids[S];
+        for (int s = 0; s < S; s++) ids[s] = L::loadI(ids_[s] + idx);
+        // Inside a triangle every sample of the four pixels shows it: one colour, plain stores.
+        const int32_t one = first(ids[0]);
+        I4 same = ones;
+        for (int s = 0; s < S; s++) same = same & (ids[s] == L::splatI(one));
+        if (bits(same) == 15) {
+          if (uint32_t(one) == kNone) continue;
+          ShadeSetup& ss = x_.setups[uint32_t(one)];
+          F4 rgba[4];
+          shade(ss, x0_ + lx, y0_ + ly, 15, rgba, nullptr);
+          const I4 packed = Float ? L::splatI(0) : pack(rgba);
+          for (int s = 0; s < S; s++) {
+            writeSamples(*ss.state, s, idx, ones, rgba, packed, true);
+            storeI(ids_[s] + idx, none);
+          }
+          continue;
+        }
+        // On an edge: each triangle that shows, in turn.
+        alignas(16) uint32_t list[S][4];
+        for (int s = 0; s < S; s++) storeI(list[s], ids[s]);
+        for (int s0 = 0; s0 < S; s0++)
+          for (int j0 = 0; j0 < 4; j0++) {
+            const uint32_t id = list[s0][j0];
+            if (id == kNone) continue;
+            const I4 mine = L::splatI(int32_t(id));
+            I4 m[S], anyLane = L::splatI(0);
+            for (int s = 0; s < S; s++) m[s] = ids[s] == mine, anyLane = anyLane | m[s];
+            ShadeSetup& ss = x_.setups[id];
+            F4 rgba[4];
+            shade(ss, x0_ + lx, y0_ + ly, bits(anyLane), rgba, nullptr);
+            const I4 packed = Float ? L::splatI(0) : pack(rgba);
+            for (int s = 0; s < S; s++) {
+              if (!bits(m[s])) continue;
+              writeSamples(*ss.state, s, idx, m[s], rgba, packed);
+              ids[s] = select(m[s], none, ids[s]);
+              storeI(list[s], ids[s]);
+            }
+          }
+        for (int s = 0; s < S; s++) storeI(ids_[s] + idx, none);
+      }
+    x_.setups.clear();
+    x_.planes.clear();
+    dirtyX0_ = dirtyY0_ = kTile, dirtyX1_ = dirtyY1_ = -1;
+  }
+
   // --- colour ---
+  void shade(ShadeSetup& ss, int px, int py, int lanesNeeded, F4 rgba[4], I4* keep) {
+    if (ss.state->shading == Shading::Interpolated) interpolateColour(ss, px, py, rgba, keep);
+    else if (ss.state->shading == Shading::PerPixel) phongShade(ss, px, py, rgba, lanesNeeded);
+    else glyphColour(ss, px, py, rgba, lanesNeeded);
+  }
+
   // The perspective-correct planes of the triangle's attributes (see the top of this file):
   // with l_i(q) the edge function opposite corner i on the unsnapped positions (the
   // barycentric weight of corner i up to a common factor, which cancels),
   //   value(q) = sum_i l_i(q) w_i^-1 value_i / sum_i l_i(q) w_i^-1,
   // numerator and denominator both planes in q, set up in double about corner 0.
-  void setupPlanes(Setup& su) const {
-    const int n = su.state->attributes;
+  void setupPlanes(ShadeSetup& ss) {
+    const int n = ss.state->attributes;
     double ux[3], uy[3];
-    for (int k = 0; k < 3; k++) ux[k] = double(su.v[k]->x) - su.ox, uy[k] = double(su.v[k]->y) - su.oy;
+    for (int k = 0; k < 3; k++) ux[k] = double(ss.v[k]->x) - ss.ox, uy[k] = double(ss.v[k]->y) - ss.oy;
     double la[3], lb[3], ld[3], lsum = 0;
     for (int i = 0; i < 3; i++) {
       const int p = (i + 1) % 3, q = (i + 2) % 3;
@@ -401,60 +554,61 @@ class TileRaster {
       la[i] = -ey, lb[i] = ex, ld[i] = ey * ux[p] - ex * uy[p];
       lsum += ld[i];  // twice the signed area
     }
-    su.edgeOn = !(std::fabs(lsum) > 0.0);
-    double A[kMaxAttributes + 1] = {}, B[kMaxAttributes + 1] = {}, C[kMaxAttributes + 1] = {};
-    for (int i = 0; i < 3; i++) {
-      const double iw = su.v[i]->invW;
-      for (int a = 0; a <= n; a++) {
-        const double val = a < n ? double(su.attr[i][a]) : 1.0;
-        A[a] += la[i] * iw * val, B[a] += lb[i] * iw * val, C[a] += ld[i] * iw * val;
+    ss.edgeOn = !(std::fabs(lsum) > 0.0);
+    ss.planes = uint32_t(x_.planes.size());
+    x_.planes.resize(x_.planes.size() + size_t(4 * (3 * (n + 1) + n)));
+    float* out = &x_.planes[ss.planes];
+    auto put = [&](int slot, float v) { std::fill_n(out + 4 * slot, 4, v); };
+    for (int a = 0; a <= n; a++) {
+      double A = 0, B = 0, C = 0;
+      for (int i = 0; i < 3; i++) {
+        const double w = double(ss.v[i]->invW) * (a < n ? double(ss.attr[i][a]) : 1.0);
+        A += la[i] * w, B += lb[i] * w, C += ld[i] * w;
       }
+      put(3 * a, float(A)), put(3 * a + 1, float(B)), put(3 * a + 2, float(C));
     }
-    for (int a = 0; a <= n; a++) su.pa[a] = float(A[a]), su.pb[a] = float(B[a]), su.pc[a] = float(C[a]);
-    for (int a = 0; a < n; a++) su.mean[a] = (su.attr[0][a] + su.attr[1][a] + su.attr[2][a]) / 3.0f;
-    su.planesReady = true;
+    for (int a = 0; a < n; a++) put(3 * (n + 1) + a, (ss.attr[0][a] + ss.attr[1][a] + ss.attr[2][a]) / 3.0f);
+    ss.planesReady = true;
   }
 
-  // Attribute `a` at the centres of pixels px .. px+3 of row py (`inv`: 1 / the 1/w plane).
-  F4 interpolate(const Setup& su, int a, F4 qx, F4 qy, F4 inv) const {
-    if (su.edgeOn) return L::splat(su.mean[a]);
-    return (L::splat(su.pa[a]) * qx + L::splat(su.pb[a]) * qy + L::splat(su.pc[a])) * inv;
-  }
-  void pixelCentres(Setup& su, int px, int py, F4& qx, F4& qy, F4& inv) const {
-    if (!su.planesReady) setupPlanes(su);
-    const int n = su.state->attributes;
-    qx = L::splat(float(px) + 0.5f - su.ox) + L::lanes(0, 1, 2, 3);
-    qy = L::splat(float(py) + 0.5f - su.oy);
-    inv = L::splat(1.0f) / (L::splat(su.pa[n]) * qx + L::splat(su.pb[n]) * qy + L::splat(su.pc[n]));
+  // The attributes at the centres of pixels px .. px+3 of row py, `count` of them from the
+  // first (Gouraud: the chapter's I_P, perspective-correct).
+  void interpolate(ShadeSetup& ss, int px, int py, int count, F4* out) {
+    if (!ss.planesReady) setupPlanes(ss);
+    const int n = ss.state->attributes;
+    const float* p = &x_.planes[ss.planes];
+    if (ss.edgeOn) {
+      for (int a = 0; a < count; a++) out[a] = L::load(p + 4 * (3 * (n + 1) + a));
+      return;
+    }
+    const F4 qx = L::splat(float(px) + 0.5f - ss.ox) + L::lanes(0, 1, 2, 3);
+    const F4 qy = L::splat(float(py) + 0.5f - ss.oy);
+    auto plane = [&](int a) { return L::load(p + 12 * a) * qx + (L::load(p + 12 * a + 4) * qy + L::load(p + 12 * a + 8)); };
+    const F4 inv = L::splat(1.0f) / plane(n);
+    for (int a = 0; a < count; a++) out[a] = plane(a) * inv;
   }
 
   // Gouraud shading (and unlit fills, flat shading's equal corners, strokes, points): the
   // vertex colours interpolated. A round point's corner (attributes 4, 5) outside the unit
   // disc is discarded, as P3D's point shader does.
-  void interpolateColour(Setup& su, int px, int py, F4 rgba[4], I4& keep) const {
-    F4 qx, qy, inv;
-    pixelCentres(su, px, py, qx, qy, inv);
-    for (int ch = 0; ch < 4; ch++) rgba[ch] = interpolate(su, ch, qx, qy, inv);
-    if (su.state->roundPoints) {
-      const F4 cx = interpolate(su, 4, qx, qy, inv), cy = interpolate(su, 5, qx, qy, inv);
-      keep = cx * cx + cy * cy <= L::splat(1.0f);
-    }
+  void interpolateColour(ShadeSetup& ss, int px, int py, F4 rgba[4], I4* keep) {
+    if (!ss.state->roundPoints) return interpolate(ss, px, py, 4, rgba);
+    F4 v[6];
+    interpolate(ss, px, py, 6, v);
+    for (int ch = 0; ch < 4; ch++) rgba[ch] = v[ch];
+    if (keep) *keep = v[4] * v[4] + v[5] * v[5] <= L::splat(1.0f);
   }
 
   // Phong shading: the eye-space position and normal interpolated, the normal renormalised
   // (and negated on a back face: two-sided lighting), the lighting evaluated per pixel (C1).
   // Interpolated unit normals are shorter than 1 inside a triangle and vanish where the
   // vertex normals are opposite: then the normal facing the eye stands in (as the GLSL does).
-  void phongShade(Setup& su, int px, int py, F4 rgba[4], int lanesNeeded) const {
-    const DrawState& st = *su.state;
-    F4 qx, qy, inv;
-    pixelCentres(su, px, py, qx, qy, inv);
+  void phongShade(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
+    const DrawState& st = *ss.state;
     F4 v[13];
-    const int n = st.attributes;
-    for (int a = 0; a < n; a++) v[a] = interpolate(su, a, qx, qy, inv);
+    interpolate(ss, px, py, st.attributes, v);
     float out[4][4] = {};
     shading::MaterialParams m = st.material;
-    const bool back = su.back;
     for (int j = 0; j < 4; j++) {
       if (!(lanesNeeded >> j & 1)) continue;
       const glm::vec3 P(lane(v[0], j), lane(v[1], j), lane(v[2], j));
@@ -462,7 +616,7 @@ class TileRaster {
       const float len = glm::length(raw), plen = glm::length(P);
       const glm::vec3 toEye = plen > 0.0f ? -P / plen : glm::vec3(0, 0, 1);
       glm::vec3 N = len > 1e-6f ? raw / len : toEye;
-      if (back) N = -N;
+      if (ss.back) N = -N;
       if (st.vertexColours) {
         m.kd = glm::vec4(lane(v[6], j), lane(v[7], j), lane(v[8], j), lane(v[9], j));
         m.ka = glm::vec3(lane(v[10], j), lane(v[11], j), lane(v[12], j));
@@ -472,18 +626,18 @@ class TileRaster {
     }
     for (int ch = 0; ch < 4; ch++) rgba[ch] = L::load(out[ch]);
   }
+
   // text(): the glyph atlas sampled as GL_LINEAR with GL_CLAMP_TO_EDGE (the four texels
   // around the point, weighted by its distance to their centres), times the fill's alpha.
-  void glyphColour(Setup& su, int px, int py, F4 rgba[4], int lanesNeeded) const {
-    const DrawState& st = *su.state;
-    F4 qx, qy, inv;
-    pixelCentres(su, px, py, qx, qy, inv);
-    const F4 u = interpolate(su, 0, qx, qy, inv), v = interpolate(su, 1, qx, qy, inv);
+  void glyphColour(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
+    const DrawState& st = *ss.state;
+    F4 uv[2];
+    interpolate(ss, px, py, 2, uv);
     const GlyphAtlas& at = *st.atlas;
     float alpha[4] = {};
     for (int j = 0; j < 4; j++) {
       if (!(lanesNeeded >> j & 1)) continue;
-      const float s = lane(u, j) * float(at.width) - 0.5f, t = lane(v, j) * float(at.height) - 0.5f;
+      const float s = lane(uv[0], j) * float(at.width) - 0.5f, t = lane(uv[1], j) * float(at.height) - 0.5f;
       const float fs = std::floor(s), ft = std::floor(t);
       if (!std::isfinite(fs) || !std::isfinite(ft)) continue;
       const float a = s - fs, b = t - ft;
@@ -504,11 +658,14 @@ class TileRaster {
   // Colours are clamped to [0, 1] as GL clamps them for a fixed-point buffer (and P3D's fill
   // shaders do for float ones); RGBA8 rounds each sample to the nearest level.
   static F4 clamp01(F4 c) { return min(max(c, L::splat(0.0f)), L::splat(1.0f)); }
-  static I4 level(F4 c) { return truncate(clamp01(c) * L::splat(255.0f) + L::splat(0.5f)); }
+  static I4 level(F4 c) { return roundToInt(min(max(c * L::splat(255.0f), L::splat(0.0f)), L::splat(255.0f))); }
+  static I4 pack(const F4 c[4]) {
+    return level(c[0]) | shiftLeft(level(c[1]), 8) | shiftLeft(level(c[2]), 16) | shiftLeft(level(c[3]), 24);
+  }
   static F4 channel(I4 packed, int ch) {
     return toFloat(shiftRight(packed, 8 * ch) & L::splatI(255)) * L::splat(1.0f / 255.0f);
   }
-  void writeSamples(const DrawState& st, int s, size_t idx, I4 m, const F4 src[4]) {
+  void writeSamples(const DrawState& st, int s, size_t idx, I4 m, const F4 src[4], I4 packed, bool whole = false) {
     const F4 a = clamp01(src[3]), one = L::splat(1.0f);
     if (Float) {
       float* const* plane = colourF_[s];
@@ -522,15 +679,13 @@ class TileRaster {
       return;
     }
     uint32_t* plane = colour8_[s];
+    if (whole && !st.blend) return storeI(plane + idx, packed);
     const I4 old = L::loadI(plane + idx);
-    I4 packed;
     if (st.blend) {
       F4 out[4];
       for (int ch = 0; ch < 3; ch++) out[ch] = clamp01(src[ch]) * a + channel(old, ch) * (one - a);
       out[3] = a + channel(old, 3);
-      packed = level(out[0]) | shiftLeft(level(out[1]), 8) | shiftLeft(level(out[2]), 16) | shiftLeft(level(out[3]), 24);
-    } else {
-      packed = level(src[0]) | shiftLeft(level(src[1]), 8) | shiftLeft(level(src[2]), 16) | L::splatI(int32_t(0xff000000u));
+      packed = pack(out);
     }
     storeI(plane + idx, select(m, packed, old));
   }
@@ -538,12 +693,16 @@ class TileRaster {
   const Frame& f_;
   Targets& t_;
   int tile_, x0_ = 0, y0_ = 0;
+  TileScratch& x_;
   uint32_t* colour8_[S] = {};
   float* colourF_[S][4] = {};
   float* depth_[S] = {};
+  uint32_t* ids_[S] = {};
   float fx_[S], fy_[S];
   uint8_t* blockState_ = nullptr;
   float* blockZmax_ = nullptr;
+  float* blockZmin_ = nullptr;
+  int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
 };
 
 // --- the resolve: each pixel's samples averaged (RGBA8: to the nearest level, halves up) ---
@@ -597,26 +756,26 @@ void resolveTileT(Targets& t, int tile) {
         }
         storeI(px8, out);
       }
-      for (int j = 0; j < n; j++) {
-        out8[lx + j] = px8[j];
-        if (Float)
+      if (n == 4) std::memcpy(out8 + lx, px8, 16);
+      else std::memcpy(out8 + lx, px8, size_t(n) * 4);
+      if (Float)
+        for (int j = 0; j < n; j++)
           for (int ch = 0; ch < 4; ch++) outF[size_t(lx + j) * 4 + size_t(ch)] = pxF[ch][j];
-      }
     }
   }
 }
 
 template <class L>
-void rasterTileWith(const Frame& f, Targets& t, int tile) {
+void rasterTileWith(const Frame& f, Targets& t, int tile, TileScratch& x) {
   switch (t.pattern.count * 2 + (t.floats ? 1 : 0)) {
-    case 2: return TileRaster<L, 1, false>(f, t, tile).run();
-    case 3: return TileRaster<L, 1, true>(f, t, tile).run();
-    case 4: return TileRaster<L, 2, false>(f, t, tile).run();
-    case 5: return TileRaster<L, 2, true>(f, t, tile).run();
-    case 8: return TileRaster<L, 4, false>(f, t, tile).run();
-    case 9: return TileRaster<L, 4, true>(f, t, tile).run();
-    case 16: return TileRaster<L, 8, false>(f, t, tile).run();
-    default: return TileRaster<L, 8, true>(f, t, tile).run();
+    case 2: return TileRaster<L, 1, false>(f, t, tile, x).run();
+    case 3: return TileRaster<L, 1, true>(f, t, tile, x).run();
+    case 4: return TileRaster<L, 2, false>(f, t, tile, x).run();
+    case 5: return TileRaster<L, 2, true>(f, t, tile, x).run();
+    case 8: return TileRaster<L, 4, false>(f, t, tile, x).run();
+    case 9: return TileRaster<L, 4, true>(f, t, tile, x).run();
+    case 16: return TileRaster<L, 8, false>(f, t, tile, x).run();
+    default: return TileRaster<L, 8, true>(f, t, tile, x).run();
   }
 }
 
@@ -636,9 +795,9 @@ void resolveTileWith(Targets& t, int tile) {
 
 }  // namespace
 
-void rasterTile(const Frame& frame, Targets& targets, int tile, bool reference) {
-  if (reference) rasterTileWith<Scalar>(frame, targets, tile);
-  else rasterTileWith<Lanes>(frame, targets, tile);
+void rasterTile(const Frame& frame, Targets& targets, int tile, TileScratch& scratch, bool reference) {
+  if (reference) rasterTileWith<Scalar>(frame, targets, tile, scratch);
+  else rasterTileWith<Lanes>(frame, targets, tile, scratch);
 }
 
 void resolveTile(Targets& targets, int tile, bool reference) {

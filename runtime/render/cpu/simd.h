@@ -10,6 +10,7 @@
 //
 // The rasteriser is a template on the lane set: `Sse` or `Scalar` below.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -60,6 +61,11 @@ inline I4 operator<(F4 a, F4 b) {
   for (int i = 0; i < 4; i++) r.v[i] = a.v[i] < b.v[i] ? -1 : 0;
   return r;
 }
+inline I4 operator==(I4 a, I4 b) {
+  I4 r;
+  for (int i = 0; i < 4; i++) r.v[i] = a.v[i] == b.v[i] ? -1 : 0;
+  return r;
+}
 inline I4 splatI(int32_t a) { return {{a, a, a, a}}; }
 inline I4 lanesI(int32_t a, int32_t b, int32_t c, int32_t d) { return {{a, b, c, d}}; }
 inline I4 loadI(const uint32_t* p) { I4 r; std::memcpy(r.v, p, 16); return r; }
@@ -78,6 +84,13 @@ inline I4 shiftRight(I4 a, int n) {  // logical
 inline I4 shiftLeft(I4 a, int n) {
   I4 r;
   for (int i = 0; i < 4; i++) r.v[i] = int32_t(uint32_t(a.v[i]) << n);
+  return r;
+}
+// To the nearest whole number, halves to even (cvtps2dq in the default rounding mode); only
+// used on values in [0, 256), as GL's llvmpipe converts a colour to 8 bits.
+inline I4 roundToInt(F4 a) {
+  I4 r;
+  for (int i = 0; i < 4; i++) r.v[i] = int32_t(std::nearbyint(a.v[i]));
   return r;
 }
 // Truncation toward zero (cvttps2dq); only used on values in [0, 256).
@@ -100,6 +113,7 @@ inline I4 select(I4 m, I4 a, I4 b) { return (m & a) | andNot(m, b); }
 inline int bits(I4 m) { return (m.v[0] < 0) | (m.v[1] < 0) << 1 | (m.v[2] < 0) << 2 | (m.v[3] < 0) << 3; }
 inline float lane(F4 a, int i) { return a.v[i]; }
 inline int32_t lane(I4 a, int i) { return a.v[i]; }
+inline int32_t first(I4 a) { return a.v[0]; }
 inline float maxLane(F4 a) {
   float m = a.v[0];
   for (int i = 1; i < 4; i++) m = a.v[i] > m ? a.v[i] : m;
@@ -130,6 +144,7 @@ inline F4 min(F4 a, F4 b) { return {_mm_min_ps(a.v, b.v)}; }
 inline F4 max(F4 a, F4 b) { return {_mm_max_ps(a.v, b.v)}; }
 inline I4 operator<=(F4 a, F4 b) { return {_mm_castps_si128(_mm_cmple_ps(a.v, b.v))}; }
 inline I4 operator<(F4 a, F4 b) { return {_mm_castps_si128(_mm_cmplt_ps(a.v, b.v))}; }
+inline I4 operator==(I4 a, I4 b) { return {_mm_cmpeq_epi32(a.v, b.v)}; }
 inline I4 splatI(int32_t a) { return {_mm_set1_epi32(a)}; }
 inline I4 lanesI(int32_t a, int32_t b, int32_t c, int32_t d) { return {_mm_setr_epi32(a, b, c, d)}; }
 inline I4 loadI(const uint32_t* p) { return {_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))}; }
@@ -141,6 +156,7 @@ inline I4 andNot(I4 a, I4 b) { return {_mm_andnot_si128(a.v, b.v)}; }
 inline I4 negative(I4 a) { return {_mm_srai_epi32(a.v, 31)}; }
 inline I4 shiftRight(I4 a, int n) { return {_mm_srli_epi32(a.v, n)}; }
 inline I4 shiftLeft(I4 a, int n) { return {_mm_slli_epi32(a.v, n)}; }
+inline I4 roundToInt(F4 a) { return {_mm_cvtps_epi32(a.v)}; }
 inline I4 truncate(F4 a) { return {_mm_cvttps_epi32(a.v)}; }
 inline F4 toFloat(I4 a) { return {_mm_cvtepi32_ps(a.v)}; }
 inline F4 select(I4 m, F4 a, F4 b) {
@@ -159,6 +175,7 @@ inline int32_t lane(I4 a, int i) {
   _mm_store_si128(reinterpret_cast<__m128i*>(f), a.v);
   return f[i];
 }
+inline int32_t first(I4 a) { return _mm_cvtsi128_si32(a.v); }
 inline float maxLane(F4 a) {
   __m128 m = _mm_max_ps(a.v, _mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(1, 0, 3, 2)));
   m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
