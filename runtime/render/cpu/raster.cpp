@@ -538,41 +538,45 @@ class TileRaster {
     else glyphColour(ss, px, py, rgba, lanesNeeded);
   }
 
-  // The perspective-correct planes of the triangle's attributes (see the top of this file):
-  // with l_i(q) the edge function opposite corner i on the unsnapped positions (the
-  // barycentric weight of corner i up to a common factor, which cancels),
-  //   value(q) = sum_i l_i(q) w_i^-1 value_i / sum_i l_i(q) w_i^-1,
-  // numerator and denominator both planes in q, set up in double about corner 0.
+  // The perspective-correct planes of the triangle's attributes (see the top of this file),
+  // set up as llvmpipe's setup does (its lp_state_setup.c, in float, the same operations in
+  // the same order, about the window's origin), so the two interpolate alike: with corners
+  // p0, p1, p2 in llvmpipe's order (as drawn for a front face; p1, p0, p2 for a back face),
+  // each attribute times 1/w (and 1/w itself) is a plane  a(X, Y) = c + dadx X + dady Y.
   void setupPlanes(ShadeSetup& ss) {
     const int n = ss.state->attributes;
-    double ux[3], uy[3];
-    for (int k = 0; k < 3; k++) ux[k] = double(ss.v[k]->x) - ss.ox, uy[k] = double(ss.v[k]->y) - ss.oy;
-    double la[3], lb[3], ld[3], lsum = 0;
-    for (int i = 0; i < 3; i++) {
-      const int p = (i + 1) % 3, q = (i + 2) % 3;
-      const double ex = ux[q] - ux[p], ey = uy[q] - uy[p];
-      la[i] = -ey, lb[i] = ex, ld[i] = ey * ux[p] - ex * uy[p];
-      lsum += ld[i];  // twice the signed area
+    const RasterVertex* p[3] = {ss.v[0], ss.v[1], ss.v[2]};
+    const float* attr[3] = {ss.attr[0], ss.attr[1], ss.attr[2]};
+    if (ss.back) {  // ss.v is (0, 2, 1) of the drawn order; llvmpipe's is (1, 0, 2)
+      p[0] = ss.v[2], p[1] = ss.v[0], p[2] = ss.v[1];
+      attr[0] = ss.attr[2], attr[1] = ss.attr[0], attr[2] = ss.attr[1];
     }
-    ss.edgeOn = !(std::fabs(lsum) > 0.0);
+    const float centre = S > 1 ? 0.0f : 0.5f;  // single-sampled: the half pixel is in c
+    const float x0c = p[0]->x - centre, y0c = p[0]->y - centre;
+    const float dx01 = p[0]->x - p[1]->x, dy01 = p[0]->y - p[1]->y;
+    const float dx20 = p[2]->x - p[0]->x, dy20 = p[2]->y - p[0]->y;
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    ss.edgeOn = !(std::fabs(ooa) < 3.0e38f);  // no area in the unsnapped positions
+    const float dx20o = dx20 * ooa, dy20o = dy20 * ooa, dx01o = dx01 * ooa, dy01o = dy01 * ooa;
     ss.planes = uint32_t(x_.planes.size());
     x_.planes.resize(x_.planes.size() + size_t(4 * (3 * (n + 1) + n)));
     float* out = &x_.planes[ss.planes];
     auto put = [&](int slot, float v) { std::fill_n(out + 4 * slot, 4, v); };
     for (int a = 0; a <= n; a++) {
-      double A = 0, B = 0, C = 0;
-      for (int i = 0; i < 3; i++) {
-        const double w = double(ss.v[i]->invW) * (a < n ? double(ss.attr[i][a]) : 1.0);
-        A += la[i] * w, B += lb[i] * w, C += ld[i] * w;
-      }
-      put(3 * a, float(A)), put(3 * a + 1, float(B)), put(3 * a + 2, float(C));
+      // Attribute a premultiplied by 1/w; the last plane is 1/w itself.
+      float v[3];
+      for (int i = 0; i < 3; i++) v[i] = a < n ? attr[i][a] * p[i]->invW : p[i]->invW;
+      const float da01 = v[0] - v[1], da20 = v[2] - v[0];
+      const float dadx = da01 * dy20o - da20 * dy01o;
+      const float dady = da20 * dx01o - da01 * dx20o;
+      put(3 * a, dadx), put(3 * a + 1, dady), put(3 * a + 2, v[0] - (dadx * x0c + dady * y0c));
     }
-    for (int a = 0; a < n; a++) put(3 * (n + 1) + a, (ss.attr[0][a] + ss.attr[1][a] + ss.attr[2][a]) / 3.0f);
+    for (int a = 0; a < n; a++) put(3 * (n + 1) + a, (attr[0][a] + attr[1][a] + attr[2][a]) / 3.0f);
     ss.planesReady = true;
   }
 
   // The attributes at the centres of pixels px .. px+3 of row py, `count` of them from the
-  // first (Gouraud: the chapter's I_P, perspective-correct).
+  // first (Gouraud: the chapter's I_P, perspective-correct): each plane over the 1/w plane.
   void interpolate(ShadeSetup& ss, int px, int py, int count, F4* out) {
     if (!ss.planesReady) setupPlanes(ss);
     const int n = ss.state->attributes;
@@ -581,9 +585,9 @@ class TileRaster {
       for (int a = 0; a < count; a++) out[a] = L::load(p + 4 * (3 * (n + 1) + a));
       return;
     }
-    const F4 qx = L::splat(float(px) + 0.5f - ss.ox) + L::lanes(0, 1, 2, 3);
-    const F4 qy = L::splat(float(py) + 0.5f - ss.oy);
-    auto plane = [&](int a) { return L::load(p + 12 * a) * qx + (L::load(p + 12 * a + 4) * qy + L::load(p + 12 * a + 8)); };
+    const float centre = S > 1 ? 0.5f : 0.0f;
+    const F4 X = L::splat(float(px) + centre) + L::lanes(0, 1, 2, 3), Y = L::splat(float(py) + centre);
+    auto plane = [&](int a) { return (L::load(p + 12 * a + 8) + L::load(p + 12 * a) * X) + L::load(p + 12 * a + 4) * Y; };
     const F4 inv = L::splat(1.0f) / plane(n);
     for (int a = 0; a < count; a++) out[a] = plane(a) * inv;
   }
@@ -705,7 +709,14 @@ class TileRaster {
   int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
 };
 
-// --- the resolve: each pixel's samples averaged (RGBA8: to the nearest level, halves up) ---
+// --- the resolve: each pixel's samples averaged ---
+// RGBA8 as llvmpipe's resolve computes it (measured: it agrees to the level over the 87
+// comparison scenes, where an integer average differs in one pixel of nine): each sample
+// as a float (level / 255), summed in order, times 1 / S, back to a level halves-to-even.
+template <class L>
+typename L::F4 channel(typename L::I4 packed, int ch) {
+  return toFloat(shiftRight(packed, 8 * ch) & L::splatI(255)) * L::splat(1.0f / 255.0f);
+}
 template <class L, int S, bool Float>
 void resolveTileT(Targets& t, int tile) {
   using F4 = typename L::F4;
@@ -715,8 +726,6 @@ void resolveTileT(Targets& t, int tile) {
   const uint8_t* state = &t.blockState[size_t(tile) * kBlocksPerTile];
   const glm::vec4 clear = t.clearColour[size_t(tile)];
   const uint32_t clear8 = pack8(clear);
-  int shift = 0;
-  while ((1 << shift) < S) shift++;
   for (int ly = 0; ly < h; ly++) {
     uint32_t* out8 = &t.picture8[size_t(y0 + ly) * size_t(t.width) + size_t(x0)];
     float* outF = Float ? &t.pictureF[(size_t(y0 + ly) * size_t(t.width) + size_t(x0)) * 4] : nullptr;
@@ -750,9 +759,9 @@ void resolveTileT(Targets& t, int tile) {
         for (int s = 0; s < S; s++) samples[s] = L::loadI(t.colour8At(tile) + size_t(s) * t.planeSize() + i);
         I4 out = L::splatI(0);
         for (int ch = 0; ch < 4; ch++) {
-          I4 acc = L::splatI(S / 2);
-          for (int s = 0; s < S; s++) acc = acc + (shiftRight(samples[s], 8 * ch) & L::splatI(255));
-          out = out | shiftLeft(shiftRight(acc, shift), 8 * ch);
+          F4 acc = channel<L>(samples[0], ch);
+          for (int s = 1; s < S; s++) acc = acc + channel<L>(samples[s], ch);
+          out = out | shiftLeft(roundToInt(acc * L::splat(1.0f / float(S)) * L::splat(255.0f)), 8 * ch);
         }
         storeI(px8, out);
       }
