@@ -44,7 +44,11 @@ target_include_directories(glad PUBLIC runtime/third_party/glad/include)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
+# With them the lighting source the CPU renderer compiles as C++ (runtime/shading/lighting.h)
+# and the model ids (runtime/include/p3d_shading_ids.h): the GL shaders compile the same text.
 file(GLOB P3D_SHADERS CONFIGURE_DEPENDS runtime/render/shaders/*)
+list(APPEND P3D_SHADERS ${CMAKE_SOURCE_DIR}/runtime/shading/lighting.h
+     ${CMAKE_SOURCE_DIR}/runtime/include/p3d_shading_ids.h)
 set(P3D_SHADER_HEADER ${CMAKE_BINARY_DIR}/generated/shaders_embedded.h)
 string(REPLACE ";" "|" P3D_SHADER_LIST "${P3D_SHADERS}")
 add_custom_command(

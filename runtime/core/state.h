@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "../include/p3d_shading_ids.h"
+
 namespace p3d {
 
 constexpr int kMaxLights = 8;  // PGL.MAX_LIGHTS
@@ -20,9 +22,12 @@ float quantize8(float v);
 float lightChannel(float v);
 
 // The chapter's extensions (not Processing): which specular reflection model, which shading
-// method. The values match the constants of processing.h.
-enum class SpecularModel { Processing = 0, Phong = 1, Blinn = 2, BlinnGaussian = 3, BlinnTrowbridgeReitz = 4, CookTorrance = 5 };
-enum class ShadingMethod { Flat = 0, Gouraud = 1, Phong = 2 };
+// method, with the ids of processing.h (p3d_shading_ids.h).
+enum class SpecularModel {
+  Processing = PROCESSING_SPECULAR, Phong = PHONG_SPECULAR, Blinn = BLINN_SPECULAR, BlinnGaussian = BLINN_GAUSSIAN,
+  BlinnTrowbridgeReitz = BLINN_TROWBRIDGE_REITZ, CookTorrance = COOK_TORRANCE
+};
+enum class ShadingMethod { Flat = FLAT_SHADING, Gouraud = GOURAUD_SHADING, Phong = PHONG_SHADING };
 
 struct Material {
   glm::vec4 fill{1, 1, 1, 1};  // k_d (and alpha)

@@ -135,17 +135,10 @@ void shininess(float shine);
 // and persist across frames. The defaults are Processing's own: PROCESSING_SPECULAR under
 // GOURAUD_SHADING.
 // ---------------------------------------------------------------------------------------------
-// Specular reflection models ("...SPECULAR": how a light's highlight is computed)
-constexpr int PROCESSING_SPECULAR = 0;     // P3D's max(N.H, 0)^shininess, no N.L gate
-constexpr int PHONG_SPECULAR = 1;          // Phong: max(R.V, 0)^shininess, only where N.L > 0
-constexpr int BLINN_SPECULAR = 2;          // Blinn: max(N.H, 0)^shininess, only where N.L > 0
-constexpr int BLINN_GAUSSIAN = 3;          // Blinn 1977, Gaussian facets: exp(-(xi/m)^2)
-constexpr int BLINN_TROWBRIDGE_REITZ = 4;  // Blinn 1977, ellipsoid facets (m^2/(cos^2 xi (m^2-1)+1))^2
-constexpr int COOK_TORRANCE = 5;           // (F/pi) D G / ((N.L)(N.V)), Beckmann D, exact Fresnel F
-// Shading methods ("..._SHADING": where the lighting is evaluated)
-constexpr int FLAT_SHADING = 0;     // constant: once per triangle, at its centroid, face normal
-constexpr int GOURAUD_SHADING = 1;  // per vertex, colours interpolated (P3D's way)
-constexpr int PHONG_SHADING = 2;    // normals interpolated and renormalised, lit per pixel
+// The specular models (PROCESSING_SPECULAR, PHONG_SPECULAR, BLINN_SPECULAR, BLINN_GAUSSIAN,
+// BLINN_TROWBRIDGE_REITZ, COOK_TORRANCE) and shading methods (FLAT_SHADING, GOURAUD_SHADING,
+// PHONG_SHADING), with what each computes:
+#include "p3d_shading_ids.h"
 // Metals for metal(): measured complex refractive index at 650/550/450 nm (R, G, B)
 constexpr int IRON = 0, ALUMINIUM = 1, ALUMINUM = 1, GOLD = 2, SILVER = 3, COPPER = 4;
 

@@ -1,9 +1,9 @@
 // cpu_vertex.h - the mesh path's vertex shader, in C++: what a CPU frame (cpu_raster.h) needs
 // from each vertex, without a GL context.
 //
-// p3d_light.vert (Gouraud: Processing's lighting, p3d_lighting.glsl and p3d_shade.glsl, with
-// the chapter's specular models from runtime/shading/brdf.h) and p3d_unlit.vert, for the draws
-// a CPU frame takes (no per-vertex colours, no flat or Phong shading). Same terms (light_terms.h),
+// p3d_light.vert (Gouraud: the lighting of runtime/shading/lighting.h, which the shader
+// compiles too) and p3d_unlit.vert, for the draws a CPU frame takes (no per-vertex colours,
+// no flat or Phong shading). Same terms (shading::lightFlags),
 // same guards, same order of float operations for the position, so the window positions are
 // the ones llvmpipe computes from the GLSL, bit for bit (tests/raycast checks this against the
 // GL pass over many scenes), and the colours agree to float rounding.

@@ -1,7 +1,7 @@
 # Writes OUT: one `inline constexpr const char* <name>` per shader file in FILES, so the
 # shaders stay readable .glsl files in the tree and need no file I/O at run time.
 string(REPLACE "|" ";" FILES "${FILES}")
-set(text "// Generated from runtime/render/shaders by embed_shaders.cmake. Do not edit.\n#pragma once\nnamespace p3d::glsl {\n")
+set(text "// Generated from runtime/render/shaders, runtime/shading/lighting.h and runtime/include/p3d_shading_ids.h by embed_shaders.cmake. Do not edit.\n#pragma once\nnamespace p3d::glsl {\n")
 foreach(f ${FILES})
   get_filename_component(n ${f} NAME)
   string(MAKE_C_IDENTIFIER ${n} id)

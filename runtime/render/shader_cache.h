@@ -18,23 +18,31 @@ namespace p3d {
 struct Program {
   GLuint id = 0;
   GLint modelview = -1, projection = -1, normalMatrix = -1;
-  GLint kd = -1, ka = -1, ks = -1, ke = -1, shininess = -1, roughness = -1, iorN = -1, iorK = -1, specularModel = -1, orthographic = -1;
-  GLint lightPosition[kMaxLights], lightNormal[kMaxLights], lightAmbient[kMaxLights],
-      lightDiffuse[kMaxLights], lightSpecular[kMaxLights], lightFalloff[kMaxLights],
-      lightSpot[kMaxLights];
+  GLint kd = -1;  // the unlit shaders' fill
+  // Lit shaders: the uniforms `material` and `lights[i]` of p3d_shade.glsl, lighting.h's
+  // MaterialParams and LightParams (their flags and model are compiled in instead).
+  struct {
+    GLint kd = -1, ka = -1, ks = -1, ke = -1, shininess = -1, roughness = -1, iorN = -1, iorK = -1;
+  } material;
+  struct LightLocations {
+    GLint position = -1, normal = -1, ambient = -1, diffuse = -1, specular = -1, falloff = -1, spotCos = -1,
+          spotExp = -1;
+  } light[kMaxLights];
+  GLint orthographic = -1;
   GLint displacement = -1, strokeColor = -1, viewport = -1, roundPoints = -1;
   void setCommon(const DrawCall& dc) const;  // transforms, material, lights
   void setLine(const DrawCall& dc) const;    // transforms, stroke colour
 };
 
-// The variant a draw call needs, as a readable key such as "lit 2s D:ds A:a".
+// The variant a draw call needs, as a readable key such as "lit 2s G0 0D:ds 1P:a": sides,
+// shading method, specular model, and per light that contributes its kind and terms
+// (shading::lightFlags).
 std::string variantKey(const DrawCall& dc);
-// The generated GLSL for a key's light blocks (exposed for tests and curious students).
-std::string lightBlocks(const DrawCall& dc);
 
 // --- used by the sphere ray caster (sphere_raycast.cpp) ---
-// "#version" header + defines + p3d_lighting + shading_models + p3d_shade with this call's
-// light blocks: everything a shader needs to call shade(P, N) as the mesh path does.
+// "#version" header + the defines of this call's variant (specular model, each light's
+// terms) + p3d_shading_ids.h + lighting.h + p3d_shade.glsl: everything a shader needs to
+// call shade(kd, ka, P, N) as the mesh path does.
 std::string litLibrary(const DrawCall& dc, const char* header);
 // Compiles and links; `feedback` names the vertex outputs captured by transform feedback
 // (interleaved, in this order).

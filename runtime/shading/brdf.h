@@ -1,6 +1,8 @@
 // brdf.h - the chapter's specular reflection models (section 13.2), header-only, for float
-// and double. The GLSL renderer (runtime/render/shaders/shading_models.glsl) mirrors these
-// names. The numbers and the corrections come from the shading-math spec (spec/shading-math.md).
+// and double: the independent reference. The renderers never include it: they run
+// runtime/shading/lighting.h, the same stable forms written once in float for C++ and GLSL,
+// which tests/brdf/test_shared.cpp holds to this text in double (`brdf` prints this one,
+// `brdf --float` that one). The corrections are derived in the comments below.
 //
 // Conventions shared by every function:
 //  * No input makes NaN or Inf: NaN, +-Inf, negative, denormal and huge arguments all give

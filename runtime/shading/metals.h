@@ -1,7 +1,7 @@
 // metals.h - complex refractive indices n + ik of the five metals of the chapter's figure 13.5
 // (Fe, Al, Au, Ag, Cu) at 650 / 550 / 450 nm, used as the R, G, B channels.
 //
-// Values from /work/shared/spec/shading-math.md section 2: Al, Au, Ag, Cu are pbrt-v4's tables
+// Al, Au, Ag, Cu are pbrt-v4's tables
 // (src/pbrt/util/spectrum.cpp, metal-X-eta / metal-X-k, linearly interpolated); Fe is Johnson &
 // Christy, PRB 9, 5056 (1974) via the refractiveindex.info database (pbrt-v4 has no iron).
 // F0 = ((n-1)^2 + k^2) / ((n+1)^2 + k^2) is the reflectance at a single wavelength per channel,

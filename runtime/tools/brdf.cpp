@@ -2,8 +2,9 @@
 //
 //   brdf [--float] COMMAND ARGS...     (brdf --help lists the commands)
 //
-// Evaluates one function of runtime/shading/brdf.h and prints the value with 9 significant
-// digits (printf "%.9g"), one per line. --float evaluates in float instead of double.
+// Evaluates one function and prints the value with 9 significant digits (printf "%.9g"), one
+// per line: by default the double-precision reference runtime/shading/brdf.h; with --float
+// the shared lighting source runtime/shading/lighting.h, the float code both renderers run.
 // Bad input (unknown command, wrong argument count, a non-number, NaN/Inf, a value outside the
 // function's domain) prints one line naming the command and the argument, and exits 2.
 #include "shading/brdf.h"
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "shading/lighting.h"
 #include "shading/metals.h"
 
 namespace {
@@ -58,9 +60,10 @@ const Command kCommands[] = {
 void printHelp() {
   std::printf(
       "usage: brdf [--float] COMMAND ARGS...\n"
-      "Evaluates the shading chapter's specular reflection functions (runtime/shading/brdf.h)\n"
-      "and prints each value with 9 significant digits, one per line.\n"
-      "  --float   evaluate in float instead of double\n"
+      "Evaluates the shading chapter's specular reflection functions and prints each value\n"
+      "with 9 significant digits, one per line: by default the double-precision reference\n"
+      "(runtime/shading/brdf.h).\n"
+      "  --float   the float code the renderers run instead (runtime/shading/lighting.h)\n"
       "  --help    this list\n\ncommands:\n");
   for (const Command& c : kCommands) std::printf("  %s %s\n      %s\n", c.name, c.args, c.help);
   std::printf(
@@ -74,6 +77,41 @@ void printHelp() {
 }
 
 void printValue(double v) { std::printf("%.9g\n", v); }
+
+// The functions, by precision: double is the reference brdf.h, float the renderers' lighting.h.
+template <typename T> struct Fns;
+template <> struct Fns<double> {
+  using V = glm::dvec3;
+  static double fresnelDielectric(double c, double n) { return p3d::brdf::fresnelDielectric(c, n); }
+  static double fresnelConductor(double c, double n, double k) { return p3d::brdf::fresnelConductor(c, n, k); }
+  static double beckmann(double c, double m) { return p3d::brdf::beckmann(c, m); }
+  static double beckmannNormalized(double c, double m) { return p3d::brdf::beckmannNormalized(c, m); }
+  static double gaussian(double c, double m) { return p3d::brdf::gaussian(c, m); }
+  static double trowbridgeReitz(double c, double m) { return p3d::brdf::trowbridgeReitz(c, m); }
+  static double geometry(double h, double v, double l, double vh) { return p3d::brdf::geometry(h, v, l, vh); }
+  static double phong(double c, double e) { return p3d::brdf::phong(c, e); }
+  static double blinnPhong(double c, double e) { return p3d::brdf::blinnPhong(c, e); }
+  static double cookTorrance(const V& N, const V& L, const V& W, double m, double n, double k) {
+    return p3d::brdf::cookTorrance(N, L, W, m, n, k);
+  }
+  static bool halfVector(const V& L, const V& W, V& H) { return p3d::brdf::halfVector(L, W, H); }
+};
+template <> struct Fns<float> {
+  using V = glm::vec3;
+  static float fresnelDielectric(float c, float n) { return p3d::shading::fresnelDielectric(c, n); }
+  static float fresnelConductor(float c, float n, float k) { return p3d::shading::fresnelConductor(c, n, k); }
+  static float beckmann(float c, float m) { return p3d::shading::beckmann(c, m); }
+  static float beckmannNormalized(float c, float m) { return p3d::shading::beckmannNormalized(c, m); }
+  static float gaussian(float c, float m) { return p3d::shading::gaussian(c, m); }
+  static float trowbridgeReitz(float c, float m) { return p3d::shading::trowbridgeReitz(c, m); }
+  static float geometry(float h, float v, float l, float vh) { return p3d::shading::geometry(h, v, l, vh); }
+  static float phong(float c, float e) { return p3d::shading::phong(c, e); }
+  static float blinnPhong(float c, float e) { return p3d::shading::blinnPhong(c, e); }
+  static float cookTorrance(const V& N, const V& L, const V& W, float m, float n, float k) {
+    return p3d::shading::cookTorrance(N, L, W, m, n, k);
+  }
+  static bool halfVector(const V& L, const V& W, V& H) { return p3d::shading::halfVector(L, W, H); }
+};
 
 // Arguments of one command, converted to T, with the domain checks of that command.
 template <typename T>
@@ -174,7 +212,7 @@ bool normalizeSafe(glm::vec<3, T>& v) {
 
 template <typename T>
 int run(const Command& cmd, const std::vector<std::string>& argv) {
-  namespace b = p3d::brdf;
+  using b = Fns<T>;
   Args<T> a(cmd, argv);
   const std::string name = cmd.name;
   if (name == "fresnel-dielectric") {
@@ -206,7 +244,15 @@ int run(const Command& cmd, const std::vector<std::string>& argv) {
     T m = a.roughness(3);
     T n = a.positive(4);
     T k = a.size() > 5 ? a.nonNegative(5) : T(0);
-    printValue(b::cookTorranceAngles(tL, tV, phi, m, n, k));
+    // N = z, L = (sin tL, 0, cos tL), V = (sin tV cos phi, sin tV sin phi, cos tV), the
+    // directions rounded to T from their exact values (cos 90 degrees is exactly 0).
+    double sL, cL, sV, cV, sP, cP;
+    p3d::brdf::detail::sinCosDeg(double(tL), sL, cL);
+    p3d::brdf::detail::sinCosDeg(double(tV), sV, cV);
+    p3d::brdf::detail::sinCosDeg(double(phi), sP, cP);
+    using V = typename Fns<T>::V;
+    const V N(T(0), T(0), T(1)), L(T(sL), T(0), T(cL)), W(T(sV * cP), T(sV * sP), T(cV));
+    printValue(b::cookTorrance(N, L, W, m, n, k));
   } else if (name == "half-vector") {
     glm::vec<3, T> L(a.number(0), a.number(1), a.number(2));
     glm::vec<3, T> V(a.number(3), a.number(4), a.number(5));
@@ -216,14 +262,14 @@ int run(const Command& cmd, const std::vector<std::string>& argv) {
     if (!normalizeSafe(V))
       fail("brdf " + name + ": V = (" + a.text(3) + ", " + a.text(4) + ", " + a.text(5) +
            ") is the zero vector");
-    glm::vec<3, T> H;
+    typename Fns<T>::V H;
     if (!b::halfVector(L, V, H))
       fail("brdf " + name + ": L = -V (opposite directions): the half vector is undefined");
     printValue(H.x);
     printValue(H.y);
     printValue(H.z);
   } else if (name == "metal") {
-    const b::MetalPreset* m = b::findMetal(a.text(0));
+    const p3d::brdf::MetalPreset* m = p3d::brdf::findMetal(a.text(0));
     if (!m) a.bad(0, "is not a known metal (Fe, Al, Au, Ag, Cu)");
     std::printf("%s %s (%s); R, G, B = 650, 550, 450 nm\n", m->symbol, m->name, m->source);
     const char* ch = "RGB";

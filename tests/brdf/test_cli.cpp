@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shading/brdf.h"
+#include "shading/lighting.h"
 #include "shading/metals.h"
 
 #ifndef P3D_BIN_DIR
@@ -127,8 +128,12 @@ TEST(BrdfCli, FloatMode) {
   EXPECT_EQ(f.status, 0);
   EXPECT_EQ(f.out, fmt9(double(p3d::brdf::phong(0.999999f, 1e6f))) + "\n");
   EXPECT_EQ(f.out.substr(0, 7), "0.36302");
+  // --float evaluates the renderers' float source (shading/lighting.h), not brdf.h in float.
+  const float s45 = float(std::sqrt(0.5));
   EXPECT_EQ(runBrdf("--float cook-torrance 45 0 0 0.3 1.5").out,
-            fmt9(double(p3d::brdf::cookTorranceAngles(45.f, 0.f, 0.f, 0.3f, 1.5f, 0.f))) + "\n");
+            fmt9(double(p3d::shading::cookTorrance({0, 0, 1}, {s45, 0, s45}, {0, 0, 1}, 0.3f, 1.5f, 0.f))) + "\n");
+  EXPECT_EQ(runBrdf("--float fresnel-conductor 0.5 0.350409 2.71406").out,
+            fmt9(double(p3d::shading::fresnelConductor(0.5f, 0.350409f, 2.71406f))) + "\n");
   // A value that does not fit a float is bad input in float mode only.
   EXPECT_EQ(runBrdf("cook-torrance 45 0 0 0.3 1e300").status, 0);
   Result big = runBrdf("--float cook-torrance 45 0 0 0.3 1e300");

@@ -3,8 +3,7 @@
 // Gouraud: each vertex is lit with its own normal and the colours are interpolated.
 // Flat (constant) shading: the three vertices of a triangle carry the triangle's centroid and
 // face normal, so all three get the same colour: one colour per polygon.
-// The runtime prepends #version, the defines, p3d_lighting.glsl, shading_models.glsl and
-// p3d_shade.glsl.
+// The runtime prepends #version, the defines, lighting.h and p3d_shade.glsl (shader_cache.cpp).
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;    // vertex normal, or the face normal (flat)
 layout(location = 2) in vec3 polygonCenter;  // flat shading: the point the polygon is lit at
@@ -22,8 +21,11 @@ out vec4 backVertColor;
 
 void main() {
 #if VERTEX_COLORS
-  kd = vertexKd;
-  ka = vertexKa;
+  vec4 kd = vertexKd;
+  vec3 ka = vertexKa;
+#else
+  vec4 kd = material.kd;
+  vec3 ka = material.ka;
 #endif
   vec4 eyePos = modelview * vec4(position, 1.0);
   gl_Position = projection * eyePos;
@@ -39,9 +41,9 @@ void main() {
   float len = length(n);
   vec3 toEye = length(ecVertex) > 0.0 ? -normalize(ecVertex) : vec3(0.0, 0.0, 1.0);
   vec3 ecNormal = len > 0.0 ? n / len : toEye;
-  vertColor = vec4(shade(ecVertex, ecNormal), kd.a);
+  vertColor = vec4(shade(kd, ka, ecVertex, ecNormal), kd.a);
 #if TWO_SIDED
-  backVertColor = vec4(shade(ecVertex, -ecNormal), kd.a);  // back faces are lit with -N
+  backVertColor = vec4(shade(kd, ka, ecVertex, -ecNormal), kd.a);  // back faces are lit with -N
 #else
   backVertColor = vertColor;
 #endif

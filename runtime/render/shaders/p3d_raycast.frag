@@ -29,7 +29,7 @@
 // neighbour across the edge they lie beyond. Exact wherever no sample lies beyond two edges.
 //
 // The runtime prepends #version, the extensions, SAMPLES and one of RAYCAST_UNLIT,
-// RAYCAST_GOURAUD, RAYCAST_PHONG (Phong: with p3d_lighting/shading_models/p3d_shade first).
+// RAYCAST_GOURAUD, RAYCAST_PHONG (Phong: with lighting.h and p3d_shade.glsl first).
 // Buffer textures (measured on llvmpipe: a texelFetch costs far less than a storage-buffer read).
 // Per mesh vertex v: texel 2v its lit colour, 2v+1 its window position (x, y snapped to 1/256
 // pixel, depth, 1/w), as the vertex pass left them.
@@ -51,8 +51,10 @@ uniform int sampleCount;                // SAMPLES, as a uniform (see main)
 #ifdef RAYCAST_PHONG
 uniform mat4 modelview;
 uniform mat3 normalMatrix;
+#define FILL material.kd  // the fill: p3d_shade.glsl's material
 #else
-uniform vec4 kd;  // (the lighting library declares it for Phong)
+uniform vec4 kd;
+#define FILL kd
 #endif
 out vec4 fragColor;
 
@@ -154,9 +156,9 @@ vec3 interpolate(Vert a, Vert b, Vert c, vec3 ca, vec3 cb, vec3 cc, ivec3 v, vec
   float len = length(ecNormalRaw);
   vec3 toEye = length(ecPosition) > 0.0 ? -normalize(ecPosition) : vec3(0.0, 0.0, 1.0);
   vec3 N = len > 1e-6 ? ecNormalRaw / len : toEye;
-  vec3 col = shade(ecPosition, N);
+  vec3 col = shade(material.kd, material.ka, ecPosition, N);
 #else
-  vec3 col = kd.rgb;
+  vec3 col = FILL.rgb;
 #endif
   return clamp(col, 0.0, 1.0);  // each sample is clamped when written (RGBA8)
 }
@@ -344,6 +346,6 @@ void main() {
   colour = sum / float(SAMPLES);
 #endif
 #endif
-  fragColor = vec4(colour, kd.a);
+  fragColor = vec4(colour, FILL.a);
   gl_FragDepth = clamp(depth, 0.0, 1.0);
 }
