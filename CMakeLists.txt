@@ -85,16 +85,13 @@ if(EGL_FOUND)
 endif()
 # Never link libGL: GLFW loads it itself, and linking it breaks OSMesa. OSMesa and EGL are
 # not linked either: the backends dlopen them.
-# Threads: the CPU rasteriser's helper thread (render/cpu_raster.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
-# The C++ vertex pass must round as llvmpipe runs the GLSL (a product, then a sum): no
-# fused multiply-add, which GCC would otherwise form wherever the target has one.
-set_source_files_properties(runtime/render/cpu_vertex.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
-add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)
+add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
+                       runtime/main/present.cpp)
 target_include_directories(p3d PRIVATE runtime)
 target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
 target_compile_options(p3d PRIVATE ${P3D_WARNINGS})

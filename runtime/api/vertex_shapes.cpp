@@ -69,7 +69,6 @@ void submit(std::shared_ptr<p3d::ImmediateGeometry> g, bool filled, glm::vec4 ma
   dc.material.fill = maxFill;
   dc.material.ambient = maxAmbient;
   dc.lights = s.lights;
-  dc.allTerms = !c.specialiseShaders;
   dc.mesh = filled ? &g->fill : nullptr;
   dc.immediate = std::move(g);
   c.gfx().draw(dc);

@@ -37,11 +37,6 @@ class Context {
   bool firstFrame = true;  // the setup() frame clears to the background colour
   bool looping = true, redrawRequested = false, exitRequested = false;
   int requestedSamples = 2;  // Processing's smooth(): 2x MSAA
-  // Processing's way, for the benchmark (environment P3D_PLAIN): "1" turns both off,
-  // "shader" only the shader specialisation (one shader with every term of every light and a
-  // run-time model switch), "cull" only the back-face culling.
-  bool specialiseShaders = true;
-  bool cullHiddenBackFaces = true;
 
   float targetFps = 60;
   double frameTimeAvg = 1.0 / 60;      // EMA of frame time (frameRate() = 1 / this)

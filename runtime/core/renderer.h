@@ -2,8 +2,9 @@
 //
 // The API layer (runtime/api) turns calls such as sphere() into DrawCalls that carry a full
 // snapshot of what P3D would have captured at that moment: transform, material, lights.
-// A Renderer only draws them; it keeps no Processing state. The GL renderer lives in
-// runtime/render; tests use a recording renderer that just stores the calls.
+// A Renderer only draws them; it keeps no Processing state, and it never presents (the
+// platform side shows frameView()). The renderers live in runtime/render (GL) and
+// runtime/render/cpu; tests use a recording renderer that just stores the calls.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -27,7 +28,6 @@ struct DrawCall {
   Material material;
   LightSet lights;          // lights.enabled == false: unlit (fill colour as is)
   bool cullBackFaces = false;  // safe only when the eye cannot see the inside (see shapes.cpp)
-  bool allTerms = false;       // evaluate every term of every light, as Processing's one shader
   // beginShape()/line()/point(): geometry for this draw only (mesh, if set, points into its
   // `fill`; strokeMesh is null). Shared so that a recorded DrawCall keeps it alive.
   std::shared_ptr<const ImmediateGeometry> immediate;
@@ -66,8 +66,17 @@ struct GlyphBatch {
 
 struct FrameCounters {
   long triangles = 0, drawCalls = 0;
-  long raycastSpheres = 0;  // spheres the ray caster drew (their triangles: its proxy's)
-  long cpuSpheres = 0;      // spheres rasterised on the CPU (render/cpu_raster.h; no GL triangles)
+};
+
+// What a window shows at the end of a frame (contract C3). A renderer never presents or
+// swaps: the platform side (runtime/main/present.cpp) shows this picture, letterboxed, in
+// the window's GL context. Either `rgba` (the CPU renderer) or `framebuffer` (the GL
+// renderer) is set; valid until the next call on the renderer.
+struct FrameView {
+  int width = 0, height = 0;
+  const uint8_t* rgba = nullptr;  // the resolved picture, RGBA8, width * 4 bytes a row
+  bool topRowFirst = true;        // rgba's row order (false: GL's, the bottom row first)
+  unsigned framebuffer = 0;       // a framebuffer of the current GL context holding it
 };
 
 class Renderer {
@@ -87,8 +96,10 @@ class Renderer {
     (void)out;
     return false;
   }
-  // End of a frame: resolve, then show it (window) or finish the GPU work (headless).
+  // End of a frame: the picture resolved and complete (frameView() and readPixels() see it).
   virtual void endFrame() = 0;
+  // The picture of the last endFrame(), for the platform side to show (see FrameView).
+  virtual FrameView frameView() { return {}; }
   virtual int samples() const = 0;
   virtual std::string description() const = 0;
   FrameCounters counters;  // reset by the runtime at each frame start

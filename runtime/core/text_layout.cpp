@@ -233,9 +233,21 @@ std::vector<uint32_t> decodeUtf8(const std::string& s) {
   return out;
 }
 
+namespace {
+bool gFontNamed = false;  // setFontFile(): a test (or a student) can point at another font
+std::string gFontFile;
+}  // namespace
+
+void setFontFile(const std::string& path) {
+  gFontNamed = true;
+  gFontFile = path;
+}
+
 std::string findDefaultFontPath() {
-  const char* env = std::getenv("P3D_FONT");  // a test (or a student) can point at another font
-  if (env) return std::filesystem::exists(env) ? std::string(env) : std::string();
+  if (gFontNamed) {
+    std::error_code ec;
+    return std::filesystem::exists(gFontFile, ec) ? gFontFile : std::string();
+  }
   const char* kDebian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::error_code ec;
   if (std::filesystem::exists(kDebian, ec)) return kDebian;

@@ -81,9 +81,12 @@ class Font {
 // UTF-8 to code points; a malformed byte becomes U+FFFD.
 std::vector<uint32_t> decodeUtf8(const std::string& s);
 
-// The default font's file: DejaVu Sans at Debian's path, else what fontconfig's fc-match
-// names for "DejaVu Sans" / "sans-serif". Empty when none is found.
+// The default font's file: the one setFontFile() named (P3D_FONT, read by runtime/main), else
+// DejaVu Sans at Debian's path, else what fontconfig's fc-match names for "DejaVu Sans" /
+// "sans-serif". Empty when none is found (or the named file does not exist).
 std::string findDefaultFontPath();
+// Names the font file to use instead of searching (before the first text()).
+void setFontFile(const std::string& path);
 
 // The default font, opened on first use; nullptr (and one message) when no font is found.
 Font* defaultFont();

@@ -1,6 +1,8 @@
 #include "options.h"
 
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 
 #include "../core/events_file.h"
 
@@ -54,6 +56,12 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
         error = "--backend must be window, osmesa or egl, got '" + o.backend + "'";
         return false;
       }
+    } else if (a == "--renderer") {
+      if (!need(o.renderer)) return false;
+      if (o.renderer != "cpu" && o.renderer != "gl") {
+        error = "--renderer must be cpu or gl, got '" + o.renderer + "'";
+        return false;
+      }
     } else if (a == "--out") {
       if (!need(o.out)) return false;
       if (o.out.empty()) { error = "--out needs a file name"; return false; }
@@ -74,16 +82,44 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
   return true;
 }
 
+bool readEnvironment(Options& o, std::string& error) {
+  auto get = [](const char* name) -> const char* { return std::getenv(name); };
+  if (const char* b = get("P3D_BACKEND"); o.backend.empty() && b && *b) {
+    if (std::strcmp(b, "window") != 0 && std::strcmp(b, "osmesa") != 0 && std::strcmp(b, "egl") != 0) {
+      error = std::string("P3D_BACKEND must be window, osmesa or egl, got '") + b + "'";
+      return false;
+    }
+    o.backend = b;
+    o.backendFromEnvironment = true;
+  }
+  const char* floats = get("P3D_FLOAT_TARGETS");
+  o.floatTargets = floats && std::strcmp(floats, "1") == 0;
+  if (const char* f = get("P3D_FONT")) o.font = f;
+  o.programCacheDir.clear();
+  const char* off = get("P3D_PROGRAM_CACHE");
+  if (!(off && std::strcmp(off, "0") == 0)) {
+    if (const char* d = get("P3D_CACHE_DIR"); d && *d) o.programCacheDir = d;
+    else if (const char* x = get("XDG_CACHE_HOME"); x && *x) o.programCacheDir = (std::filesystem::path(x) / "p3d").string();
+    else if (const char* home = get("HOME"); home && *home)
+      o.programCacheDir = (std::filesystem::path(home) / ".cache" / "p3d").string();
+  }
+  return true;
+}
+
 std::string usage(const std::string& name) {
   return "usage: " + name + R"( [options]
 
-Runs the sketch in a window, or headless (OSMesa) when there is no display or with --headless.
+Runs the sketch in a window, or headless when there is no display or with --headless.
 
 options:
   --headless         render off-screen; no window (also the fallback without a display)
   --backend B        window, osmesa or egl (default: a window if a display works, else
-                     OSMesa, else EGL surfaceless, opened when a frame first needs GL:
-                     frames of spheres are drawn on the CPU; also the environment P3D_BACKEND)
+                     headless; also the environment P3D_BACKEND). osmesa and egl are
+                     headless GL: they imply --renderer gl
+  --renderer R       cpu or gl. Default: headless, the CPU renderer (no GL library is
+                     loaded); in a window, GL when the window's GL is a hardware one, the
+                     CPU renderer (shown through a texture) when it is a software one
+                     (llvmpipe, softpipe, swrast, SwiftShader, Microsoft Basic Render Driver)
   --frames N         run N frames of draw(), then exit (headless default: 60, or up to
                      the last event of --events)
   --mouse X,Y        the mouse is at X,Y from the start (sketch pixels)
@@ -106,9 +142,13 @@ options:
                      start_ns=S end_ns=E' (before draw(), after the frame is shown; system
                      clock, as 'date +%s%N')
   --stats            print 'stats: frames=N startup_ms=S median_ms=M p90_ms=P' at exit
-  --counters         print triangles and draw calls of the last frame at exit
+  --counters         print triangles and draw calls of the last frame, and which renderer
+                     and backend ran, at exit
   --help             this text
 
+Environment: P3D_BACKEND (as --backend), P3D_FLOAT_TARGETS=1 (float colour buffers),
+P3D_FONT (the font text() uses), P3D_PROGRAM_CACHE=0 (no GL program cache; else kept in
+P3D_CACHE_DIR, $XDG_CACHE_HOME/p3d or ~/.cache/p3d).
 Headless runs are deterministic: millis() advances exactly 1000/frameRate per frame.
 In a window, the title shows the frame rate ('sketch — 60.0 fps', twice a second); the
 window is not resizable, and if something resizes it the picture is letterboxed and

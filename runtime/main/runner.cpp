@@ -1,4 +1,5 @@
-// runner.cpp - main(): options, backend choice, and Processing's frame loop.
+// runner.cpp - main(): options, the surface (backend and renderer: surface.h), and
+// Processing's frame loop.
 //
 // Frame 0 runs setup(); every later frame delivers the queued input events (window events
 // and --events lines for that frame), then runs draw() and shows the result. This is
@@ -29,10 +30,11 @@ __attribute__((weak)) void mouseDragged();
 #include "../core/events_file.h"
 #include "../core/input.h"
 #include "../core/message.h"
+#include "../core/text_layout.h"
 #include "../platform/platform.h"
-#include "../render/gl_renderer.h"
 #include "options.h"
 #include "pacing.h"
+#include "surface.h"
 #include "processing.h"
 
 namespace {
@@ -93,43 +95,18 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // Backend: --backend (or P3D_BACKEND), else a window when a display works, else headless:
-  // OSMesa, then EGL surfaceless. Every fallback prints one notice naming what is used.
-  std::string backend = opt.backend;
-  if (const char* env = std::getenv("P3D_BACKEND"); backend.empty() && env && *env) {
-    backend = env;
-    if (backend != "window" && backend != "osmesa" && backend != "egl") {
-      std::fprintf(stderr, "%s: P3D_BACKEND must be window, osmesa or egl, got '%s'\n", name.c_str(), env);
-      return 2;
-    }
-  }
-  if (opt.headless && backend == "window") {
-    std::fprintf(stderr, "%s: --headless and the window backend exclude each other (see %s --help)\n",
-                 name.c_str(), name.c_str());
+  // Which backend and renderer (surface.h), from the flags and the environment, read once.
+  if (!readEnvironment(opt, error)) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), error.c_str());
     return 2;
   }
-  std::unique_ptr<Platform> platform;
-  bool headless = opt.headless || backend == "osmesa" || backend == "egl";
-  const std::string headlessKind = headless ? backend : "";
-  auto openHeadless = [&]() {
-    std::string message;
-    platform = createHeadlessPlatform(headlessKind, message);
-    if (!message.empty()) notice(name + ": " + message);
-    return platform != nullptr;
-  };
-  if (!headless) {
-    std::string why;
-    platform = createWindowPlatform(why);
-    if (!platform) {
-      headless = true;
-      notice(name + ": " + why + "; running headless");
-    }
+  if (opt.font) setFontFile(*opt.font);
+  Surface surface(opt, name);
+  if (!surface.start(error)) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", name.c_str(), error.c_str(), name.c_str());
+    return 2;
   }
-  // Headless with no backend named: the library is loaded and the context opened only when a
-  // frame first needs GL (frames of spheres are drawn on the CPU: gl_renderer.h), which
-  // saves such a sketch ~100 ms of start-up. A named backend is opened now.
-  const bool lazyContext = headless && headlessKind.empty();
-  if (headless && !lazyContext && !openHeadless()) return 1;
+  bool headless = surface.headless();
 
   long frames = opt.frames;
   if (headless && frames < 0) frames = events.empty() ? 60 : std::max(1L, events.back().frame);
@@ -139,46 +116,11 @@ int main(int argc, char** argv) {
 
   Context& c = ctx();
   c.sketchName = name;
-  if (const char* plain = std::getenv("P3D_PLAIN")) {
-    std::string p = plain;
-    c.specialiseShaders = !(p == "1" || p == "shader");
-    c.cullHiddenBackFaces = !(p == "1" || p == "cull");
-  }
   c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
                  mousePressed, mouseReleased, mouseMoved, mouseDragged};
-  // A context can fail late: the library loads but gives no context, or one too old for
-  // GL 3.3. Each failure falls back one step (window -> headless; OSMesa -> EGL when no
-  // backend was asked for), with one notice saying why; the last one is an error (exit 1).
-  // Every failure has been told when this returns nullptr (`err` is then empty).
-  auto openContext = [&](int w, int h, std::string& err) -> Platform* {
-    err.clear();
-    if (!platform && !openHeadless()) return nullptr;
-    auto tryOpen = [&]() { return platform->open(w, h, name, err) && loadGl(*platform, err); };
-    if (tryOpen()) return platform.get();
-    if (platform->isWindow()) {
-      notice(name + ": " + err + "; running headless");
-      headless = true;
-      platform.reset();
-      if (!openHeadless()) return nullptr;
-      if (tryOpen()) return platform.get();
-    }
-    if (headlessKind.empty() && platform->name() == "headless (OSMesa)") {
-      std::string why;
-      if (auto egl = createEglPlatform(why)) {
-        notice(name + ": " + err + "; using EGL surfaceless");
-        platform = std::move(egl);
-        if (tryOpen()) return platform.get();
-      }
-    }
-    notice(name + ": " + err);
-    err.clear();
-    return nullptr;
-  };
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
-    std::string err;
-    auto open = [&, w, h](std::string& e) { return openContext(w, h, e); };
-    auto r = createGLRenderer(open, lazyContext, w, h, samples, err);
-    if (!r && !err.empty()) notice(name + ": " + err);
+    auto r = surface.open(w, h, samples);
+    headless = surface.headless();  // a window that failed fell back
     return r;
   };
   double virtualMs = 0;  // headless clock: exactly 1000/frameRate per frame
@@ -211,7 +153,10 @@ int main(int argc, char** argv) {
   frameCount = 0;
   bool failed = !guarded("setup", c.callbacks.setup, name);
   c.openIfNeeded();
-  if (!failed) c.endFrame();
+  if (!failed) {
+    c.endFrame();
+    surface.present(*c.renderer);  // the renderer draws; the platform side shows it
+  }
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;
@@ -232,6 +177,7 @@ int main(int argc, char** argv) {
   for (long tick = 1; !failed; tick++) {
     Clock::time_point frameStart = Clock::now();
     queue.clear();
+    Platform* platform = surface.platform();
     if (platform) platform->poll(queue);
     const size_t fromWindow = queue.size();
     saves.clear();
@@ -263,6 +209,7 @@ int main(int argc, char** argv) {
       if (failed) break;
       lastCounters = c.renderer->counters;
       c.endFrame();
+      surface.present(*c.renderer);
       afterDraw();
       if (frameLog) {
         std::fprintf(frameLog, "frame=%d mouseX=%d mouseY=%d start_ns=%lld end_ns=%lld\n", frameCount, ::mouseX,
@@ -287,7 +234,7 @@ int main(int argc, char** argv) {
         titleAt = Clock::now();
         char fps[32];
         std::snprintf(fps, sizeof fps, "%.1f fps", double(frameRate()));
-        platform->setTitle(name + " \u2014 " + fps);
+        if (platform) platform->setTitle(name + " \u2014 " + fps);
       }
     }
     if (c.exitRequested) break;
@@ -301,15 +248,14 @@ int main(int argc, char** argv) {
   if (opt.stats)
     std::printf("stats: frames=%zu startup_ms=%.1f median_ms=%.2f p90_ms=%.2f\n", frameMs.size(),
                 startupMs < 0 ? 0.0 : startupMs, percentile(frameMs, 0.5), percentile(frameMs, 0.9));
+  // Which renderer ran (cpu or gl), on which backend, and the renderer's own words.
   if (opt.counters && c.renderer)
-    std::printf("counters: triangles=%ld draw_calls=%ld raycast_spheres=%ld cpu_spheres=%ld backend=\"%s\" renderer=\"%s\"\n",
-                lastCounters.triangles, lastCounters.drawCalls, lastCounters.raycastSpheres, lastCounters.cpuSpheres,
-                platform ? platform->name().c_str() : "headless (no GL context opened)",
-                c.renderer->description().c_str());
+    std::printf("counters: triangles=%ld draw_calls=%ld renderer=%s backend=\"%s\" device=\"%s\"\n",
+                lastCounters.triangles, lastCounters.drawCalls, surface.rendererKind().c_str(),
+                surface.backendName().c_str(), c.renderer->description().c_str());
   std::fflush(stdout);
   recorder.close();
   if (frameLog) std::fclose(frameLog);
-  c.renderer.reset();
-  platform.reset();
+  c.renderer.reset();  // (before the surface: its GL objects need the context)
   return (failed || saveFailed) ? 1 : 0;
 }

@@ -69,7 +69,7 @@ bool sameUniforms(const DrawCall& a, const DrawCall& b) {
       m.roughness != n.roughness || m.iorN != n.iorN || m.iorK != n.iorK || m.specularModel != n.specularModel ||
       m.shadingMethod != n.shadingMethod)
     return false;
-  if (a.projection != b.projection || a.allTerms != b.allTerms || a.lights.enabled != b.lights.enabled ||
+  if (a.projection != b.projection || a.lights.enabled != b.lights.enabled ||
       a.lights.count != b.lights.count)
     return false;
   for (int i = 0; i < a.lights.count; i++)

@@ -3,28 +3,20 @@
 // Frame flow: everything is drawn into our own framebuffer (multisampled when smooth() is
 // on), which persists between frames exactly like P3D's back buffer: without background()
 // the previous frame stays underneath. At the end of a frame it is resolved into a plain
-// RGBA8 framebuffer, which is read back (PNG) and, in a window, copied to the screen.
-// Window and headless runs therefore produce the same pixels.
-// Frames of background() and spheres are drawn on the CPU instead (cpu_raster.h), and a
-// headless renderer opens its context only when a frame first needs GL (gl_renderer.h).
+// RGBA8 framebuffer, which is read back (PNG) and, in a window, shown by the platform side
+// (runtime/main/present.cpp reads it through frameView()). Window and headless runs
+// therefore produce the same pixels.
 #include "gl_renderer.h"
 
 #include <glad/gl.h>
 
-#include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
 #include "../core/message.h"
-#include "cpu_raster.h"
-#include "cpu_vertex.h"
 #include "gl_immediate.h"
 #include "gl_text.h"
-#include "../platform/window_map.h"
 #include "shader_cache.h"
-#include "sphere_raycast.h"
 
 namespace p3d {
 
@@ -43,55 +35,39 @@ void release(GpuMesh& m) {
   glDeleteVertexArrays(2, vaos);
 }
 
-// The GL objects that need a current context to exist (and to be destroyed).
-struct GlParts {
-  ShaderCache shaders;
-  GlText text;                 // text() (gl_text.cpp)
-  ImmediateDrawer immediate;   // after shaders: destroyed first
-  SphereRaycaster fast{SphereRaycaster::modeFromEnvironment()};
-};
-
-// llvmpipe's multisampling, assumed by CPU frames drawn before a context exists: at most 4
-// samples a pixel (2 and 3 round up to 4), at the standard positions (glGetMultisamplefv).
-constexpr int kLlvmpipeMaxSamples = 4;
-constexpr float kLlvmpipePositions[8] = {0.375f, 0.125f, 0.875f, 0.375f, 0.125f, 0.625f, 0.625f, 0.875f};
-
 class GLRenderer final : public Renderer {
  public:
-  explicit GLRenderer(OpenContext open) : open_(std::move(open)) {}
+  explicit GLRenderer(const GlRendererOptions& options) : options_(options) {}
   ~GLRenderer() override {
-    if (!gl_) return;  // no context was ever opened: no GL object exists
     for (auto& [k, m] : meshes_) release(m);
     freeTargets();
-    gl_.reset();
   }
 
-  bool init(int w, int h, int samples, bool lazy, std::string& error) {
+  bool init(int w, int h, int samples, std::string& error) {
     w_ = w;
     h_ = h;
-    requestedSamples_ = samples;
-    // P3D_FLOAT_TARGETS=1 (for tests): float colour buffers, so that read-backs (--out x.pfm)
-    // show colours before they are rounded to 8 bits.
-    const char* floats = std::getenv("P3D_FLOAT_TARGETS");
-    colourFormat_ = floats && std::strcmp(floats, "1") == 0 ? GL_RGBA32F : GL_RGBA8;
-    // Frames of spheres on the CPU (cpu_raster.h), their vertices lit in C++ (cpu_vertex.h)
-    // unless P3D_VERTEX_PASS=gl (the GL shader's own pass, read back: the reference the C++
-    // one is tested against). P3D_FAST unset or =cpu: CPU frames; =0 never (the mesh path),
-    // =1 never (the ray caster alone, for its tests). A window shows their picture through
-    // a texture.
-    const SphereRaycaster::Mode mode = SphereRaycaster::modeFromEnvironment();
-    const char* pass = std::getenv("P3D_VERTEX_PASS");
-    glVertexPass_ = pass && std::strcmp(pass, "gl") == 0;
-    cpuFrames_ = mode == SphereRaycaster::Mode::Auto || mode == SphereRaycaster::Mode::VertexPassOnly;
-    if (lazy && cpuFrames_ && !glVertexPass_) {  // no context until a frame needs one
-      samples_ = affordableSamples(std::min(samples, kLlvmpipeMaxSamples));
-      multisampled_ = samples_ > 1;
-      if (multisampled_) samples_ = kLlvmpipeMaxSamples;
-      assumedSamples_ = samples_;
-      cpu_.init(w_, h_, samples_, kLlvmpipePositions, colourFormat_ == GL_RGBA32F);
-      return true;
+    // Float colour buffers (P3D_FLOAT_TARGETS=1, for tests): read-backs (--out x.pfm) show
+    // colours before they are rounded to 8 bits.
+    colourFormat_ = options_.floatTargets ? GL_RGBA32F : GL_RGBA8;
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples > maxSamples) samples = maxSamples;
+    samples = affordableSamples(samples);
+    const std::string call = sizeCall();
+    if (!makeTargets(samples)) {
+      freeTargets();
+      if (samples == 1 || !makeTargets(1)) {
+        error = call + ": could not create a " + std::to_string(w_) + "x" + std::to_string(h_) +
+                " framebuffer (out of memory, or larger than this OpenGL allows)";
+        return false;
+      }
+      warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
+                                   "x multisampled buffers; drawing without multisampling");
     }
-    return openGl(error);
+    shaders_.setFloatTargets(options_.floatTargets);
+    shaders_.init(options_.programCacheDir, options_.contextName);
+    immediate_.init(shaders_, counters, w_, h_);
+    return true;
   }
 
   static constexpr double kBufferBudgetMiB = 1024;
@@ -110,58 +86,6 @@ class GLRenderer final : public Renderer {
     return samples;
   }
   std::string sizeCall() const { return "size(" + std::to_string(w_) + ", " + std::to_string(h_) + ")"; }
-
-  // Opens the context (open_) and builds what GL needs; CPU frames drawn before it keep
-  // their picture (the next GL frame starts from it).
-  bool openGl(std::string& error) {
-    platform_ = open_(error);
-    if (!platform_) return false;
-    gl_ = std::make_unique<GlParts>();
-    int samples = requestedSamples_;
-    GLint maxSamples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (samples > maxSamples) samples = maxSamples;
-    samples = affordableSamples(samples);
-    const std::string call = sizeCall();
-    if (!makeTargets(samples)) {
-      freeTargets();
-      if (samples == 1 || !makeTargets(1)) {
-        error = call + ": could not create a " + std::to_string(w_) + "x" + std::to_string(h_) +
-                " framebuffer (out of memory, or larger than this OpenGL allows)";
-        return false;
-      }
-      warnOnce("size:samples", call + ": could not create " + std::to_string(samples) +
-                                   "x multisampled buffers; drawing without multisampling");
-    }
-    gl_->shaders.setFloatTargets(colourFormat_ == GL_RGBA32F);
-    if (!gl_->shaders.init(error, platform_->name())) return false;
-    gl_->immediate.init(gl_->shaders, counters, w_, h_);
-    SphereRaycaster& fast = gl_->fast;
-    fast.init(w_, h_, samples_);  // with the draw framebuffer bound (it reads the sample positions)
-    if (assumedSamples_) {
-      // CPU frames were drawn before the context existed, with llvmpipe's pattern assumed:
-      // where this GL differs they stop (the next GL frame starts from their picture).
-      const bool same = samples_ == assumedSamples_ &&
-                        (samples_ == 1 || std::equal(kLlvmpipePositions, kLlvmpipePositions + 8, fast.samplePositions()));
-      if (!same) cpuFrames_ = false;
-    } else {
-      cpuFrames_ = cpuFrames_ && (samples_ == 1 || samples_ == 4);  // the sample counts CpuRaster knows
-      if (cpuFrames_) cpu_.init(w_, h_, samples_, fast.samplePositions(), colourFormat_ == GL_RGBA32F);
-    }
-    return true;
-  }
-
-  // A frame needs GL: open the context now if it is not open yet. Failing here ends the
-  // sketch: open_ has said why.
-  void needGl() {
-    if (gl_) return;  // (made only once open_ gave a context)
-    std::string error;
-    if (!openGl(error)) {
-      if (!error.empty()) notice(error);  // the context opened, but its buffers could not be made
-      std::fflush(nullptr);
-      std::_Exit(1);
-    }
-  }
 
   // The draw target (multisampled when samples > 1) and the single-sample resolve target.
   bool makeTargets(int samples) {
@@ -202,31 +126,15 @@ class GLRenderer final : public Renderer {
     glDeleteFramebuffers(2, fbos);
     GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
     glDeleteRenderbuffers(3, rbs);
-    glDeleteFramebuffers(1, &cpuFbo_);
-    glDeleteTextures(1, &cpuTexture_);
-    cpuFbo_ = cpuTexture_ = 0;
     drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
-    if (cpuFrames_) {  // recorded: drawn on the CPU while the frame allows
-      cpuPending_ = true;
-      cpuCleared_ = false;
-      beginColour_ = color;
-      forgetRecording();
-      if (clearColor) clear(color);
-      return;
-    }
-    beginGlFrame(clearColor, color);
-  }
-
-  void beginGlFrame(bool clearColor, glm::vec4 color) {
-    needGl();
     // PGraphicsOpenGL.setGLSettings: depth test LEQUAL, BLEND, front faces clockwise on screen
     // (GL window y is up and P3D flips y in the projection), no culling.
     glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     glViewport(0, 0, w_, h_);
-    gl_->text.beginFrame();
+    text_.beginFrame();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -235,49 +143,28 @@ class GLRenderer final : public Renderer {
     glFrontFace(GL_CW);
     glDisable(GL_CULL_FACE);
     if (multisampled_) glEnable(GL_MULTISAMPLE);
-    gl_->immediate.beginFrame();
-    gl_->fast.beginFrame();
-    if (clearColor) {
-      clear(color);
-    } else {
-      glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      if (pictureOnCpu_) uploadCpuPicture();  // the last frame was drawn on the CPU
-    }
-    pictureOnCpu_ = false;
+    immediate_.beginFrame();
+    if (clearColor) clear(color);
+    else glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void clear(glm::vec4 c) override {
-    if (cpuPending_) {
-      cpuCleared_ = true;
-      clearColour_ = c;
-      forgetRecording();  // a clear hides everything before it
-      cpu_.clear(c);
-      return;
-    }
-    needGl();
-    gl_->immediate.flush();
+    immediate_.flush();
     glClearColor(c.r, c.g, c.b, c.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   void draw(const DrawCall& dc) override {
-    if (cpuPending_) {
-      if (cpuCleared_ && drawOnCpu(dc)) return;
-      switchToGl();
-    }
-    needGl();
     if (dc.immediate) {  // beginShape(), line(), point(): batched (gl_immediate.cpp)
-      gl_->immediate.add(dc);
+      immediate_.add(dc);
       return;
     }
-    gl_->immediate.flush();  // the shapes before this one go first
+    immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
-    SphereRaycaster& fast = gl_->fast;
-    if (fast.enabled() && fast.draw(dc, counters)) return;  // a sphere it can ray-cast exactly
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
-      const Program& prog = gl_->shaders.fill(dc);
+      const Program& prog = shaders_.fill(dc);
       glUseProgram(prog.id);
       prog.setCommon(dc);
       if (dc.cullBackFaces) glEnable(GL_CULL_FACE), glCullFace(GL_BACK);
@@ -289,7 +176,7 @@ class GLRenderer final : public Renderer {
     if (m.hasStroke && dc.strokeMesh) {
       const GpuMesh& sm = upload(*dc.strokeMesh);
       if (sm.lineIndices > 0) {
-        const Program& prog = gl_->shaders.line();
+        const Program& prog = shaders_.line();
         glUseProgram(prog.id);
         prog.setLine(dc);
         glBindVertexArray(sm.lineVao);
@@ -299,20 +186,13 @@ class GLRenderer final : public Renderer {
   }
 
   void drawGlyphs(const GlyphBatch& batch) override {
-    if (cpuPending_) switchToGl();
-    needGl();
-    gl_->immediate.flush();  // the shapes before this text go first
+    immediate_.flush();  // the shapes before this text go first
     counters.drawCalls++;
     counters.triangles += long(batch.vertices.size() / 15);
-    gl_->text.draw(batch);
+    text_.draw(batch);
   }
 
   bool readPixels(Image& out) override {
-    if (cpuPicture()) {
-      cpu_.read(out);
-      return true;
-    }
-    needGl();
     out.width = w_;
     out.height = h_;
     out.rgba.resize(size_t(w_) * h_ * 4);
@@ -320,189 +200,38 @@ class GLRenderer final : public Renderer {
   }
 
   bool readPixelsFloat(FloatImage& out) override {
-    if (cpuPicture()) {
-      cpu_.readFloat(out);
-      return true;
-    }
-    needGl();
     out.width = w_;
     out.height = h_;
     out.rgb.resize(size_t(w_) * h_ * 3);
     return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
   }
 
+  // The frame resolved; finished, so that a frame's time is its real cost (llvmpipe renders
+  // at flush). Showing it is the platform side's (frameView()).
   void endFrame() override {
-    if (cpuPending_) {  // the whole frame was drawn on the CPU (or it drew nothing)
-      cpuPending_ = false;
-      if (cpuCleared_) pictureOnCpu_ = true;
-      if (platform_ && platform_->isWindow()) present(pictureOnCpu_ ? cpuPictureFbo() : (resolve(), resolveFbo_));
-      return;
-    }
-    needGl();
-    gl_->immediate.flush();
-    if (platform_->isWindow()) {
-      resolve();
-      present(resolveFbo_);
-    } else {
-      glFinish();  // llvmpipe renders at flush: finish so a frame's time is its real cost
-    }
+    immediate_.flush();
+    resolve();
+    glFinish();
   }
 
-  // The picture in framebuffer `from` to the window, and swap.
-  void present(GLuint from) {
-    int fw = 0, fh = 0;
-    platform_->framebufferSize(fw, fh);
-    // Letterboxed into the window (resized, or high-DPI): window_map.h, which the mouse
-    // mapping shares. Black bars; GL's rows count from the bottom.
-    Viewport v = fitViewport(w_, h_, fw, fh);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    if (v.w != fw || v.h != fh) {
-      glClearColor(0, 0, 0, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
-    const int y0 = fh - (v.y + v.h);
-    glBlitFramebuffer(0, 0, w_, h_, v.x, y0, v.x + v.w, y0 + v.h, GL_COLOR_BUFFER_BIT,
-                      (v.w == w_ && v.h == h_) ? GL_NEAREST : GL_LINEAR);
-    platform_->swap();
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+  FrameView frameView() override {
+    FrameView v;
+    v.width = w_;
+    v.height = h_;
+    v.framebuffer = resolveFbo_;
+    return v;
   }
 
   int samples() const override { return samples_; }
   std::string description() const override {
-    if (!gl_) return "the CPU alone (no GL context opened: every frame was drawn on the CPU), " + std::to_string(samples_) + "x MSAA";
     const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     return std::string(r ? r : "unknown GL") + ", " + std::to_string(samples_) + "x MSAA";
   }
 
  private:
-  // --- frames drawn on the CPU (cpu_raster.h) ---
-  // A frame is recorded from beginFrame(). While it is background() and spheres the CPU
-  // rasteriser takes (opaque, culled, Gouraud or unlit, apart on screen), they are drawn
-  // there and GL draws nothing. The first call it does not take switches the frame to GL:
-  // the frame so far is replayed (the clear and the recorded draws, through the GL path),
-  // so a frame is always wholly one or the other. The picture then lives on the CPU until a
-  // frame draws in GL without clearing first: it is copied into GL's buffer (each pixel's
-  // resolved colour into all its samples).
-  // On llvmpipe the GL path costs about 1 us per front triangle and a fixed ~0.3 ms a frame
-  // (the multisampled buffers' clear and resolve), the ray caster ~60 ns per covered pixel;
-  // the CPU path ~50 ns per front facet and ~25 ns per vertex for the C++ vertex pass, on
-  // two threads, and was faster in every chapter sketch at every detail (README "Speed"), so
-  // Auto takes every frame it can. A frame past this many facets goes to GL all the same:
-  // the CPU's buffers grow with it. (kListSkips: GL's own vertex pass only.)
-  static constexpr long kCpuTriangleBudget = 2000000;
-  static constexpr size_t kListSkips = 4096;
-
-  void forgetRecording() {
-    recorded_.clear();
-    meshesInFrame_.clear();
-    rects_.clear();
-    cpuTriangles_ = 0;
-  }
-
-  bool cpuPicture() const { return cpuPending_ ? cpuCleared_ || pictureOnCpu_ : pictureOnCpu_; }
-
-  bool drawOnCpu(const DrawCall& dc) {
-    const Material& m = dc.material;
-    if (dc.immediate || !dc.mesh || dc.mesh->sphereU < 3 || !dc.cullBackFaces || !m.hasFill || m.hasStroke ||
-        !(m.fill.a >= 1.0f) || (dc.lights.enabled && m.shadingMethod != ShadingMethod::Gouraud))
-      return false;
-    // The replay needs the recorded meshes alive. The sphere cache (core/mesh.h) keeps the
-    // kMeshCacheSize most recently used and builds a new detail before draw() sees it: with
-    // at most kMeshCacheSize - 1 of the frame's own in it, what it dropped for the newcomer
-    // was none of them. So a frame holds that many different meshes at most.
-    const bool newMesh = std::find(meshesInFrame_.begin(), meshesInFrame_.end(), dc.mesh) == meshesInFrame_.end();
-    if (newMesh && meshesInFrame_.size() + 1 >= kMeshCacheSize) return false;
-    const long front = dc.mesh->triangleCount() / 2;
-    if (cpuTriangles_ + front > kCpuTriangleBudget) return false;
-    // Only the facets that can face the eye, and their vertices (about half).
-    const glm::mat4 toObject = glm::inverse(dc.modelview);
-    const bool ortho = dc.projection[2][3] == 0.0f;
-    const FrontFacets::Selection& facing =
-        front_.select(*dc.mesh, glm::vec3(toObject * (ortho ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1))), ortho);
-    // The vertex pass over just those vertices (cpu_vertex.h). GL's own pass (the reference,
-    // P3D_VERTEX_PASS=gl) over all of them unless the list skips more than ~4000: on
-    // llvmpipe a draw of listed vertices costs ~0.13 ms more than one of a range (and ~30 ns
-    // a vertex either way).
-    const bool listed = !glVertexPass_ || size_t(dc.mesh->vertexCount()) > facing.vertices.size() + kListSkips;
-    PixelRect rect;
-    if (glVertexPass_) {
-      if (!gl_->fast.vertexPass(dc, pass_, listed ? &facing.vertices : nullptr)) return false;
-    } else {
-      if (!cpuVertexPassTakes(dc)) return false;
-      cpuVertexPass(dc, w_, h_, &facing.vertices, pass_, [this](size_t n, const auto& body) { cpu_.forRanges(n, body); });
-    }
-    if (!pass_.empty() && !cpu_.bounds(pass_, rect)) return false;
-    for (const PixelRect& r : rects_)
-      if (r.overlaps(rect)) return false;  // spheres apart on screen: no depth test needed
-    cpu_.drawConvex(pass_, listed ? facing.triangles : facing.meshTriangles, rect);
-    rects_.push_back(rect);
-    recorded_.push_back(dc);
-    if (newMesh) meshesInFrame_.push_back(dc.mesh);
-    cpuTriangles_ += front;
-    counters.drawCalls++;
-    counters.cpuSpheres++;
-    return true;
-  }
-
-  // The frame so far through GL: what the CPU drew is drawn again there.
-  void switchToGl() {
-    cpuPending_ = false;
-    counters = {};
-    if (cpuCleared_) pictureOnCpu_ = false;  // the clear replaces the last picture anyway
-    beginGlFrame(false, beginColour_);  // (a later clear covers the colour)
-    if (cpuCleared_) clear(clearColour_);
-    std::vector<DrawCall> replay;
-    replay.swap(recorded_);
-    for (const DrawCall& dc : replay) draw(dc);
-  }
-
-  // The CPU's picture in a single-sample framebuffer of its own (a texture), for the window
-  // or for a GL frame drawn over it.
-  GLuint cpuPictureFbo() {
-    const bool f = colourFormat_ == GL_RGBA32F;
-    if (!cpuFbo_) {
-      glGenTextures(1, &cpuTexture_);
-      glBindTexture(GL_TEXTURE_2D, cpuTexture_);
-      glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
-      glGenFramebuffers(1, &cpuFbo_);
-      glBindFramebuffer(GL_FRAMEBUFFER, cpuFbo_);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cpuTexture_, 0);
-      glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    }
-    glBindTexture(GL_TEXTURE_2D, cpuTexture_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w_, h_, GL_RGBA, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
-                    f ? static_cast<const void*>(cpu_.glRowsFloat()) : static_cast<const void*>(cpu_.glRows8()));
-    return cpuFbo_;
-  }
-
-  // The CPU's picture into GL's draw buffer: a single-sample blit into a multisampled
-  // buffer replicates each pixel into its samples.
-  void uploadCpuPicture() {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, cpuPictureFbo());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
-    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-  }
-
-  GLuint cpuFbo_ = 0, cpuTexture_ = 0;
-  bool cpuFrames_ = false;     // P3D_FAST lets it
-  bool cpuPending_ = false;    // this frame is recorded, and drawn on the CPU so far
-  bool cpuCleared_ = false;    // ... and has cleared (the CPU draws only on a cleared picture)
-  bool pictureOnCpu_ = false;  // the current picture is the CPU's (GL's buffers are stale)
-  glm::vec4 beginColour_{0}, clearColour_{0};
-  std::vector<DrawCall> recorded_;  // the draws since the clear (for the switch to GL)
-  std::vector<const Mesh*> meshesInFrame_;  // their meshes, each once
-  std::vector<PixelRect> rects_;    // their pixels
-  long cpuTriangles_ = 0;
-  FrontFacets front_;
-  std::vector<PassVertex> pass_;
-  CpuRaster cpu_;
-
   // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
   bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
-    gl_->immediate.flush();
+    immediate_.flush();
     resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
     const size_t row = size_t(w_) * pixelBytes;
@@ -575,12 +304,11 @@ class GLRenderer final : public Renderer {
     return meshes_.emplace(mesh.key, g).first->second;
   }
 
-  OpenContext open_;
-  Platform* platform_ = nullptr;  // the context's, once opened
-  std::unique_ptr<GlParts> gl_;   // exists once the context does
-  int requestedSamples_ = 1;
-  int assumedSamples_ = 0;        // CPU frames before the context: the samples assumed (else 0)
-  bool glVertexPass_ = false;     // P3D_VERTEX_PASS=gl
+  GlRendererOptions options_;
+  // The GL objects (a current context exists for the renderer's whole life).
+  ShaderCache shaders_;
+  GlText text_;                 // text() (gl_text.cpp)
+  ImmediateDrawer immediate_;   // after shaders_: destroyed first
   int w_ = 0, h_ = 0;
   GLint samples_ = 1;
   bool multisampled_ = false;
@@ -606,10 +334,10 @@ bool loadGl(Platform& platform, std::string& error) {
   return true;
 }
 
-std::unique_ptr<Renderer> createGLRenderer(OpenContext open, bool lazy, int width, int height, int samples,
+std::unique_ptr<Renderer> createGLRenderer(int width, int height, int samples, const GlRendererOptions& options,
                                            std::string& error) {
-  auto r = std::make_unique<GLRenderer>(std::move(open));
-  if (!r->init(width, height, samples, lazy, error)) return nullptr;
+  auto r = std::make_unique<GLRenderer>(options);
+  if (!r->init(width, height, samples, error)) return nullptr;
   return r;
 }
 

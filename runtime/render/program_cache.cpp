@@ -55,24 +55,14 @@ void trim(const std::filesystem::path& dir) {
 
 }  // namespace
 
-void ProgramCache::init(const std::string& context) {
+void ProgramCache::init(const std::string& dirName, const std::string& context) {
   enabled_ = trimmed_ = false;
-  const char* off = std::getenv("P3D_PROGRAM_CACHE");
-  if (off && std::strcmp(off, "0") == 0) return;
+  if (dirName.empty()) return;
   if (!GLAD_GL_ARB_get_program_binary) return;
   GLint formats = 0;
   glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
   if (formats <= 0) return;
-  std::filesystem::path dir;
-  if (const char* d = std::getenv("P3D_CACHE_DIR"); d && *d) {
-    dir = d;
-  } else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
-    dir = std::filesystem::path(x) / "p3d";
-  } else if (const char* home = std::getenv("HOME"); home && *home) {
-    dir = std::filesystem::path(home) / ".cache" / "p3d";
-  } else {
-    return;
-  }
+  const std::filesystem::path dir = dirName;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || ::access(dir.c_str(), W_OK) != 0) return;  // read-only home: just compile
@@ -82,9 +72,9 @@ void ProgramCache::init(const std::string& context) {
   enabled_ = true;
 }
 
-std::string ProgramCache::key(const std::string& vs, const std::string& fs, const std::string& feedback) const {
+std::string ProgramCache::key(const std::string& vs, const std::string& fs) const {
   std::string k = gl_;
-  for (const std::string* part : {&vs, &fs, &feedback}) {
+  for (const std::string* part : {&vs, &fs}) {
     k += std::to_string(part->size()) + ":";  // lengths first: no two splits read the same
     k += *part;
   }

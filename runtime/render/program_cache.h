@@ -6,11 +6,11 @@
 // program loaded from its binary skips all of it: `ambient` starts in about 113 ms instead
 // of 137 (README "Speed").
 //
-// One file per program in $P3D_CACHE_DIR, else $XDG_CACHE_HOME/p3d, else ~/.cache/p3d, named
-// by a hash of the backend, the GL's vendor, renderer and version strings and the program's
+// One file per program in the directory runtime/main chose ($P3D_CACHE_DIR, else
+// $XDG_CACHE_HOME/p3d, else ~/.cache/p3d; none with P3D_PROGRAM_CACHE=0), named by a hash of the backend, the GL's vendor, renderer and version strings and the program's
 // sources, so another backend, Mesa or shader gets another file. Files are written
 // atomically; one that does not load (another driver build, a damaged file) is replaced by a
-// fresh link. At most 1000 files are kept (the oldest go). P3D_PROGRAM_CACHE=0 turns it off.
+// fresh link. At most 1000 files are kept (the oldest go).
 #pragma once
 #include <glad/gl.h>
 
@@ -21,13 +21,14 @@ namespace p3d {
 
 class ProgramCache {
  public:
-  // With the context current: finds the directory and whether the GL can save programs.
-  // `context` names the backend: the window's GL (the system's libGL) and OSMesa are different
-  // builds of llvmpipe that report the same strings but refuse each other's binaries.
-  void init(const std::string& context);
+  // With the context current: makes `dir` ("" = no cache) and checks that the GL can save
+  // programs. `context` names the backend: the window's GL (the system's libGL) and OSMesa
+  // are different builds of llvmpipe that report the same strings but refuse each other's
+  // binaries.
+  void init(const std::string& dir, const std::string& context);
   bool enabled() const { return enabled_; }
-  // The identity of a program: its sources and transform-feedback outputs.
-  std::string key(const std::string& vs, const std::string& fs, const std::string& feedback) const;
+  // The identity of a program: its sources.
+  std::string key(const std::string& vs, const std::string& fs) const;
   // A linked program from its file, or 0 (none, or it does not load here).
   GLuint load(const std::string& key) const;
   // Saves a linked program (linked with GL_PROGRAM_BINARY_RETRIEVABLE_HINT set); the first

@@ -32,14 +32,11 @@ GLuint compile(GLenum type, const std::string& src, const std::string& what) {
 
 ProgramCache gPrograms;  // one GL context a process: set up by ShaderCache::init
 
-Program link(const std::string& vs, const std::string& fs, const std::string& what,
-             const std::vector<const char*>& feedback = {}) {
+Program link(const std::string& vs, const std::string& fs, const std::string& what) {
   Program p;
   std::string cacheKey;
   if (gPrograms.enabled()) {  // linked in an earlier run (program_cache.h)
-    std::string names;
-    for (const char* n : feedback) names += std::string(n) + ",";
-    cacheKey = gPrograms.key(vs, fs, names);
+    cacheKey = gPrograms.key(vs, fs);
     p.id = gPrograms.load(cacheKey);
   }
   if (!p.id) {
@@ -48,8 +45,6 @@ Program link(const std::string& vs, const std::string& fs, const std::string& wh
     p.id = glCreateProgram();
     glAttachShader(p.id, v);
     glAttachShader(p.id, f);
-    if (!feedback.empty())
-      glTransformFeedbackVaryings(p.id, GLsizei(feedback.size()), feedback.data(), GL_INTERLEAVED_ATTRIBS);
     if (gPrograms.enabled()) glProgramParameteri(p.id, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     glLinkProgram(p.id);
     glDeleteShader(v);
@@ -137,15 +132,11 @@ std::string litLibrary(const DrawCall& dc, const char* header) {
   return defines + glsl::p3d_shading_ids_h + glsl::lighting_h + glsl::p3d_shade_glsl;
 }
 
-Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what,
-                     const std::vector<const char*>& feedback) {
-  return link(vs, fs, what, feedback);
+Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what) {
+  return link(vs, fs, what);
 }
 
-bool ShaderCache::init(std::string&, const std::string& context) {
-  gPrograms.init(context);
-  return true;
-}
+void ShaderCache::init(const std::string& cacheDir, const std::string& context) { gPrograms.init(cacheDir, context); }
 
 // Built on first use: each program costs about 8 ms of start-up (GLSL front end and link,
 // even with Mesa's shader cache warm), and a sketch with noStroke() never needs these. A

@@ -39,20 +39,18 @@ struct Program {
 // (shading::lightFlags).
 std::string variantKey(const DrawCall& dc);
 
-// --- used by the sphere ray caster (sphere_raycast.cpp) ---
 // "#version" header + the defines of this call's variant (specular model, each light's
 // terms) + p3d_shading_ids.h + lighting.h + p3d_shade.glsl: everything a shader needs to
 // call shade(kd, ka, P, N) as the mesh path does.
 std::string litLibrary(const DrawCall& dc, const char* header);
-// Compiles and links; `feedback` names the vertex outputs captured by transform feedback
-// (interleaved, in this order).
-Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what,
-                     const std::vector<const char*>& feedback = {});
+// Compiles and links (or loads from the program cache).
+Program buildProgram(const std::string& vs, const std::string& fs, const std::string& what);
 
 class ShaderCache {
  public:
-  // `context`: which backend's GL this is (the program cache keeps their programs apart).
-  bool init(std::string& error, const std::string& context = "");
+  // `cacheDir`: where linked programs are kept between runs ("" = nowhere); `context`: which
+  // backend's GL this is (the program cache keeps their programs apart).
+  void init(const std::string& cacheDir, const std::string& context);
   // Float colour buffers: the fill shaders clamp their output as an 8-bit buffer would.
   void setFloatTargets(bool on) { floatTargets_ = on; }
   const Program& fill(const DrawCall& dc);

@@ -126,9 +126,6 @@ std::string minutes(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The sweep measures what each tessellation costs through the rasteriser, so the ray-cast
-  // fast path (which draws dense spheres as 2 triangles) is off here.
-  setenv("P3D_FAST", "0", 1);
   Options opt;
   for (int i = 1; i < argc; i++) {
     const std::string a = argv[i];
@@ -181,10 +178,13 @@ int main(int argc, char** argv) {
   c.sketchName = "speed-vs-error";
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
     std::string err;
-    auto open = [&, w, h](std::string& e) -> Platform* {
-      return platform->open(w, h, "speed-vs-error", e) && loadGl(*platform, e) ? platform.get() : nullptr;
-    };
-    auto r = createGLRenderer(open, false, w, h, samples, err);  // it times the GL paths: opened now
+    if (!platform->open(w, h, "speed-vs-error", err) || !loadGl(*platform, err)) {
+      notice("speed-vs-error: " + err);
+      return nullptr;
+    }
+    GlRendererOptions options;  // (no program cache: every run compiles its programs)
+    options.contextName = platform->name();
+    auto r = createGLRenderer(w, h, samples, options, err);  // it times the GL rasteriser
     if (!r) notice("speed-vs-error: " + err);
     return r;
   };

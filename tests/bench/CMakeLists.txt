@@ -2,7 +2,7 @@
 add_executable(bench_sketches bench_sketches.cpp)
 add_dependencies(bench_sketches ${P3D_CHAPTER_SKETCHES} all_models fig13_05_cook_torrance_metals)
 add_custom_target(bench COMMAND bench_sketches DEPENDS bench_sketches ${P3D_CHAPTER_SKETCHES} USES_TERMINAL)
-# The ray caster against the mesh path (README "Speed"): bench_fast.
+# The CPU renderer against GL (README "Speed"): bench_fast.
 add_executable(bench_fast bench_fast.cpp)
 add_dependencies(bench_fast ${P3D_CHAPTER_SKETCHES} bench_floor)
 # What the headless platform costs by itself (README "Speed"): bench_platform (OSMesa's

@@ -1,19 +1,17 @@
-// bench_fast.cpp - the fast path (P3D_FAST unset, what a user gets: frames of spheres drawn on
-// the CPU, render/cpu_raster.h) against the mesh path (P3D_FAST=0), and the ray caster
-// (P3D_FAST=1) beside them: each chapter sketch headless at 400x300 at three mouse positions,
-// against the goal (a tenth of processing.js on SwiftShader: 46 ms shininess, 62 ms
-// specular, 6 ms ambient, 5 ms emissive), and the floors (bench_floor: a frame that only
-// clears; on GL the frame time includes glFinish, as every sketch's does).
+// bench_fast.cpp - the two renderers side by side: the CPU renderer (what a headless sketch
+// gets by default) and GL (--renderer gl: llvmpipe here), each chapter sketch headless at
+// 400x300 at three mouse positions, and the floors (bench_floor: a frame that only clears; on
+// GL the frame time includes glFinish, as every sketch's does).
 //
 // A benchmark, not a test: it prints a table and asserts nothing. Each cell is the median
-// over the runs of each run's median (p90) frame time; runs alternate between the two paths
-// so that machine noise hits both alike. "startup" is process start to the first finished
-// frame (shader compilation included).
+// over the runs of each run's median (p90) frame time; runs alternate between the two
+// renderers so that machine noise hits both alike. "startup" is process start to the first
+// finished frame (for GL: loading llvmpipe and compiling the shaders included). A renderer
+// that cannot run here (a build without the CPU renderer) shows "-".
 //
 //   build/bin/bench_fast [--runs N] [--frames N] [SKETCH...]
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -23,11 +21,23 @@ namespace {
 using bench::median;
 using bench::Run;
 
-// `fast`: "0", "1", or "" for the default (the variable unset).
-bool runOnce(const std::string& exe, int frames, const char* mouse, const char* fast, Run& r) {
-  return bench::runSketch(*fast ? std::string("P3D_FAST=") + fast + " " : std::string("env -u P3D_FAST "), exe, frames,
-                          mouse, r);
-}
+struct Cells {
+  std::vector<double> med, p90, start;
+  bool ran = true;
+  void add(bool ok, const Run& r) {
+    ran = ran && ok;
+    med.push_back(r.median), p90.push_back(r.p90), start.push_back(r.startup);
+  }
+  // The median with `decimals` places; "< 0.01" below --stats' resolution; "-" if it did not run.
+  std::string ms(const std::vector<double>& v, int decimals = 2) const {
+    if (!ran) return "-";
+    const double m = median(v);
+    if (decimals == 2 && m < 0.01) return "< 0.01";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", decimals, m);
+    return b;
+  }
+};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,50 +49,35 @@ int main(int argc, char** argv) {
   dir = dir.substr(0, dir.find_last_of('/') + 1);
   const char* mice[] = {"0,150", "200,150", "399,150"};
 
-  // The floor: a frame that only clears, on GL (P3D_FAST=0) and by default (on the CPU).
-  std::vector<double> floorMed, floorP90, cpuFloorMed, cpuFloorP90;
+  Cells floorCpu, floorGl;
   for (int r = 0; r < runs; r++) {
-    Run f, c;
-    if (!runOnce(dir + "bench_floor", frames, "0,0", "0", f) || !runOnce(dir + "bench_floor", frames, "0,0", "", c)) {
-      std::fprintf(stderr, "bench_fast: bench_floor failed to run\n");
-      return 1;
-    }
-    floorMed.push_back(f.median), floorP90.push_back(f.p90);
-    cpuFloorMed.push_back(c.median), cpuFloorP90.push_back(c.p90);
+    Run c, g;
+    floorCpu.add(bench::runSketch("--renderer cpu", dir + "bench_floor", frames, "0,0", c), c);
+    floorGl.add(bench::runSketch("--renderer gl", dir + "bench_floor", frames, "0,0", g), g);
   }
-  // (--stats prints frame times to 0.01 ms: a CPU frame that only clears reads 0.00.)
-  auto msText = [](double v) {
-    char b[32];
-    if (v < 0.01) std::snprintf(b, sizeof b, "< 0.01 ms");
-    else std::snprintf(b, sizeof b, "%.2f ms", v);
-    return std::string(b);
-  };
-  std::printf("Headless 400x300, %d runs x %d frames each; floor (clear + finish only): GL median %s, p90 %s; "
-              "default (a CPU frame) median %s, p90 %s\n",
-              runs, frames, msText(median(floorMed)).c_str(), msText(median(floorP90)).c_str(),
-              msText(median(cpuFloorMed)).c_str(), msText(median(cpuFloorP90)).c_str());
-  std::printf("| sketch    | mouse   | goal ms | mesh median | mesh p90 | fast median | fast p90 | mesh/fast | ray-cast median | startup mesh | startup fast |\n");
-  std::printf("|-----------|---------|---------|-------------|----------|-------------|----------|-----------|-----------------|--------------|--------------|\n");
+  std::printf("Headless 400x300, %d runs x %d frames each; floor (clear only): CPU median %s ms, p90 %s; "
+              "GL (clear + finish) median %s ms, p90 %s\n",
+              runs, frames, floorCpu.ms(floorCpu.med).c_str(), floorCpu.ms(floorCpu.p90).c_str(),
+              floorGl.ms(floorGl.med).c_str(), floorGl.ms(floorGl.p90).c_str());
+  std::printf("| sketch    | mouse   | cpu median | cpu p90 | gl median | gl p90 | gl/cpu | startup cpu | startup gl |\n");
+  std::printf("|-----------|---------|------------|---------|-----------|--------|--------|-------------|------------|\n");
   for (const std::string& name : sketches)
     for (const char* mouse : mice) {
-      std::vector<double> mm, mp, ms, fm, fp, fs, rm;
+      Cells cpu, gl;
       for (int r = 0; r < runs; r++) {
-        Run mesh, fast, ray;
-        if (!runOnce(dir + name, frames, mouse, "0", mesh) || !runOnce(dir + name, frames, mouse, "", fast) ||
-            !runOnce(dir + name, frames, mouse, "1", ray)) {
-          std::fprintf(stderr, "bench_fast: %s failed to run\n", name.c_str());
-          return 1;
-        }
-        mm.push_back(mesh.median), mp.push_back(mesh.p90), ms.push_back(mesh.startup);
-        fm.push_back(fast.median), fp.push_back(fast.p90), fs.push_back(fast.startup);
-        rm.push_back(ray.median);
+        Run c, g;
+        cpu.add(bench::runSketch("--renderer cpu", dir + name, frames, mouse, c), c);
+        gl.add(bench::runSketch("--renderer gl", dir + name, frames, mouse, g), g);
       }
-      const double goal = name == "shininess" ? 4.6 : name == "specular" ? 6.2 : name == "ambient" ? 0.6 : name == "emissive" ? 0.5 : 0.0;
-      char goalText[16] = "-";
-      if (goal > 0) std::snprintf(goalText, sizeof goalText, "%.1f", goal);
-      std::printf("| %-9s | %-7s | %7s | %11.2f | %8.2f | %11.2f | %8.2f | %9.1f | %15.2f | %12.1f | %12.1f |\n",
-                  name.c_str(), mouse, goalText, median(mm), median(mp), median(fm), median(fp),
-                  median(mm) / std::max(median(fm), 1e-9), median(rm), median(ms), median(fs));
+      std::string ratio = "-";
+      if (cpu.ran && gl.ran) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.1f", median(gl.med) / std::max(median(cpu.med), 1e-9));
+        ratio = b;
+      }
+      std::printf("| %-9s | %-7s | %10s | %7s | %9s | %6s | %6s | %11s | %10s |\n", name.c_str(), mouse,
+                  cpu.ms(cpu.med).c_str(), cpu.ms(cpu.p90).c_str(), gl.ms(gl.med).c_str(), gl.ms(gl.p90).c_str(),
+                  ratio.c_str(), cpu.ms(cpu.start, 1).c_str(), gl.ms(gl.start, 1).c_str());
     }
   return 0;
 }

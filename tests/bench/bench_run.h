@@ -13,12 +13,16 @@ namespace bench {
 struct Run {
   double startup = 0, median = 0, p90 = 0;  // ms: process start to first frame; frame times
   long triangles = 0;
-  std::string renderer;
+  std::string renderer;  // "cpu" or "gl" (--counters)
+  std::string device;    // the renderer's own words ("llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA")
+  // The CPU renderer's stages (--stats' "stages:" line, contract C5), medians; -1 if absent.
+  double apiMs = -1, vertexMs = -1, rasterMs = -1, resolveMs = -1;
 };
 
-// `env` is prepended to the command (e.g. "P3D_FAST=1 "). False if it failed or printed no stats.
-inline bool runSketch(const std::string& env, const std::string& exe, int frames, const std::string& mouse, Run& r) {
-  std::string cmd = env + "'" + exe + "' --headless --frames " + std::to_string(frames) + " --mouse " + mouse +
+// `flags` go after the executable's name (e.g. "--renderer gl"). False if it failed or
+// printed no stats.
+inline bool runSketch(const std::string& flags, const std::string& exe, int frames, const std::string& mouse, Run& r) {
+  std::string cmd = "'" + exe + "' --headless " + flags + " --frames " + std::to_string(frames) + " --mouse " + mouse +
                     " --out /dev/null --stats --counters 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return false;
@@ -28,12 +32,15 @@ inline bool runSketch(const std::string& env, const std::string& exe, int frames
     int n = 0;
     if (std::sscanf(line, "stats: frames=%d startup_ms=%lf median_ms=%lf p90_ms=%lf", &n, &r.startup, &r.median, &r.p90) == 4)
       gotStats = true;
-    char rend[256] = {};
+    char word[256] = {};
     long draws = 0;
-    if (std::sscanf(line, "counters: triangles=%ld draw_calls=%ld", &r.triangles, &draws) == 2) {
-      const char* at = std::strstr(line, "renderer=\"");
-      if (at && std::sscanf(at, "renderer=\"%255[^\"]", rend) == 1) r.renderer = rend;
+    if (std::sscanf(line, "counters: triangles=%ld draw_calls=%ld renderer=%255s", &r.triangles, &draws, word) == 3) {
+      r.renderer = word;
+      const char* at = std::strstr(line, "device=\"");
+      if (at && std::sscanf(at, "device=\"%255[^\"]", word) == 1) r.device = word;
     }
+    std::sscanf(line, "stages: api_ms=%lf vertex_ms=%lf raster_ms=%lf resolve_ms=%lf", &r.apiMs, &r.vertexMs,
+                &r.rasterMs, &r.resolveMs);
   }
   return pclose(p) == 0 && gotStats;
 }

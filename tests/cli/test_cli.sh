@@ -110,21 +110,16 @@ for s in ambient specular shininess emissive; do
 done
 out=$(env "$egl_env" "$bin/emissive" --backend egl --frames 1 --counters --out e.png 2>/dev/null)
 check "--backend egl really uses EGL" 'grep -q "backend=\"headless (EGL surfaceless)\"" <<<"$out"'
-env "$egl_env" P3D_FAST=0 P3D_BACKEND=egl "$bin/emissive" --frames 2 --mouse 300,100 --out egl-mesh-emissive.png 2>/dev/null
-# Frames of spheres are drawn on the CPU, lit in C++: a headless run with no backend named
-# opens no GL context for them, so it needs neither library, and its pixels are the ones a
-# run with a context draws. A frame that does need GL then ends the sketch with the reason.
-out=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 2 --mouse 300,100 --counters --out nogl.png 2>err.txt); rc=$?
-check "frames of spheres need no GL library: exit 0, the picture of a run with OSMesa" '[ $rc -eq 0 ] && cmp -s nogl.png os-emissive.png && [ -z "$(grep -v ": wrote " err.txt)" ]'
-check "... and the counters say no context was opened" 'grep -q "cpu_spheres=1 backend=\"headless (no GL context opened)\"" <<<"$out"'
-err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/api_tour" --headless --frames 3 --out nogl-tour.png 2>&1 >/dev/null); rc=$?
-check "a frame that needs GL with neither library: exit 1 and the reason, no picture" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e nogl-tour.png ]'
-# The fallbacks below run the mesh path (P3D_FAST=0), which needs GL from the first frame:
-# a headless frame of spheres is drawn on the CPU and opens no context (checked after them).
-err=$(env "$egl_env" P3D_FAST=0 P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
+env "$egl_env" P3D_BACKEND=egl "$bin/emissive" --frames 2 --mouse 300,100 --out egl-mesh-emissive.png 2>/dev/null
+# The fallbacks between headless GL backends (--renderer gl: headless GL, whichever library).
+err=$(env "$egl_env" P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --renderer gl --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
 check "without libOSMesa the default falls back to EGL with one notice" '[ $rc -eq 0 ] && [ -s fb.png ] && [ "$(grep -c "using EGL surfaceless" <<<"$err")" -eq 1 ]'
-err=$(P3D_FAST=0 P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --renderer gl --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
 check "with neither library: exit 1 and a message, no crash" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e none.png ]'
+err=$("$bin/emissive" --renderer vulkan 2>&1 >/dev/null); rc=$?
+check "bad --renderer exits 2 naming the flag" '[ $rc -eq 2 ] && grep -q -- "--renderer must be cpu or gl" <<<"$err"'
+out=$("$bin/emissive" --headless --renderer gl --frames 1 --counters --out rgl.png 2>/dev/null)
+check "--counters says which renderer ran" 'grep -q "renderer=gl backend=\"headless (OSMesa)\"" <<<"$out"'
 err=$(P3D_OSMESA_LIBRARY=/no "$bin/emissive" --backend osmesa --frames 1 2>&1 >/dev/null); rc=$?
 check "--backend osmesa without the library: exit 1 naming it" '[ $rc -eq 1 ] && grep -q "OSMesa backend is not available" <<<"$err"'
 err=$("$bin/emissive" --backend vulkan 2>&1 >/dev/null); rc=$?
@@ -142,10 +137,10 @@ if [ -n "$fake" ]; then
       noprocs) echo "could not load the OpenGL functions";; oldgl) echo "OpenGL 3.3 is needed, the context has 2.1";; esac)
     err=$(FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --backend osmesa --frames 1 --out "ctx-$m.png" 2>&1 >/dev/null); rc=$?
     check "--backend osmesa, $m: exit 1, one message ($msg), no picture" '[ $rc -eq 1 ] && [ "$(grep -cF "$msg" <<<"$err")" -eq 1 ] && [ ! -e ctx-$m.png ]'
-    err=$(env "$egl_env" P3D_FAST=0 FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
+    err=$(env "$egl_env" FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --renderer gl --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
     check "default backend, $m: falls back to EGL with one notice, same picture" '[ $rc -eq 0 ] && [ "$(grep -cF "$msg; using EGL surfaceless" <<<"$err")" -eq 1 ] && cmp -s ctxfb-$m.png egl-mesh-emissive.png'
   done
-  err=$(P3D_FAST=0 FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
+  err=$(FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --renderer gl --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
   check "no context anywhere: exit 1 naming the OSMesa failure, no picture" '[ $rc -eq 1 ] && grep -qF "OSMesa could not create a GL 3.3 core context" <<<"$err" && [ ! -e none2.png ]'
 fi
 
@@ -176,37 +171,40 @@ check "--out /dev/null leaves /dev/null a device" '"$bin/emissive" --headless --
 
 # The program cache (runtime/render/program_cache.h): a first run saves the linked programs, a
 # second loads them and draws the same picture; damaged files are replaced, not trusted; off
-# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling. (`specular` with the
-# ray caster, P3D_FAST=1: three programs; on the CPU path it needs only its vertex pass.)
-P3D_FAST=1 P3D_PROGRAM_CACHE=0 "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-none.png 2>/dev/null
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-first.png 2>/dev/null; rc1=$?
+# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling. (`all_models` on GL:
+# one program per specular model.)
+pc() { "$bin/all_models" --headless --renderer gl --frames "$@" 2>/dev/null >/dev/null; }
+P3D_PROGRAM_CACHE=0 pc 2 --out pc-none.png
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-first.png; rc1=$?
 nfiles=$(ls "$tmp/pc"/*.bin 2>/dev/null | wc -l)
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-second.png 2>/dev/null; rc2=$?
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-second.png; rc2=$?
 check "program cache: a first run saves its programs ($nfiles files)" '[ $rc1 -eq 0 ] && [ "$nfiles" -ge 2 ]'
 check "program cache: the run that loads them draws the same picture" '[ $rc2 -eq 0 ] && cmp -s pc-none.png pc-first.png && cmp -s pc-none.png pc-second.png'
 for f in "$tmp/pc"/*.bin; do head -c 100 "$f" > "$f.cut"; mv "$f.cut" "$f"; done           # truncated
 f1=$(ls "$tmp/pc"/*.bin | head -n 1); printf 'P3DPROG1 garbage garbage garbage' > "$f1"        # lying header
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-damaged.png 2>/dev/null; rc=$?
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-damaged.png; rc=$?
 big=$(find "$tmp/pc" -name '*.bin' -size +1k | wc -l)
 check "program cache: damaged files are recompiled and rewritten, same picture" '[ $rc -eq 0 ] && cmp -s pc-none.png pc-damaged.png && [ "$big" -eq "$nfiles" ]'
-P3D_FAST=1 P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off "$bin/specular" --headless --frames 1 --out pc-off.png 2>/dev/null
+P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off pc 1 --out pc-off.png
 check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" ]'
 : > not-a-dir
-err=$(P3D_FAST=1 P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/all_models" --headless --renderer gl --frames 2 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
 check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
+env -u P3D_CACHE_DIR XDG_CACHE_HOME=$tmp/xdg "$bin/all_models" --headless --renderer gl --frames 1 --out pc-xdg.png >/dev/null 2>&1
+check "program cache: in \$XDG_CACHE_HOME/p3d when P3D_CACHE_DIR is unset" '[ "$(ls "$tmp/xdg/p3d"/*.bin 2>/dev/null | wc -l)" -ge 2 ]'
 
 # Two backends (different builds of llvmpipe that refuse each other's binaries) keep their own
 # files: alternating them rewrites nothing.
-P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
 before=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}')
 sleep 0.05
-env "$egl_env" P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
-P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
+env "$egl_env" P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
 after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}' | grep -F -x -f <(echo "$before") | sort)
 check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
 mkdir -p "$tmp/pc-full"
 (cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
+P3D_CACHE_DIR=$tmp/pc-full pc 1 --out pc-full.png; rc=$?
 left=$(ls "$tmp/pc-full"/old*.bin | wc -l); own=$(ls "$tmp/pc-full"/*.bin | grep -vc '/old')
 check "program cache: kept to 1000 files, the oldest removed ($left old, $own new)" '[ $rc -eq 0 ] && [ "$left" -eq 1000 ] && [ -e "$tmp/pc-full/old1005.bin" ] && [ "$own" -ge 2 ]'
 

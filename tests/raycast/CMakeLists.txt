@@ -23,5 +23,9 @@ add_dependencies(test_raycast p3d_raycast_scenes p3d_cpu_frames ${P3D_CHAPTER_SK
 foreach(sketch ${P3D_CHAPTER_SKETCHES})
   add_dependencies(test_raycast p3d_pixels_${sketch}_1x)  # tests/pixels: single-sampled builds
 endforeach()
-gtest_discover_tests(test_raycast TEST_PREFIX "raycast." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS raycast TIMEOUT 300)
+# Disabled on branch `gl` (issue 17 item 6): the ray caster, the CPU frames and P3D_FAST are
+# gone, so what these tests compare (P3D_FAST=1 / =cpu against =0) no longer exists; with
+# P3D_FAST ignored both sides are the GL mesh path. The `cpu` engineer reworks them into the
+# CPU renderer against GL over the same 87 scenes (raycast_scenes above stays built for that).
+# gtest_discover_tests(test_raycast TEST_PREFIX "raycast." DISCOVERY_TIMEOUT 60
+#                      PROPERTIES LABELS raycast TIMEOUT 300)

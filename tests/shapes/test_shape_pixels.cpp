@@ -37,14 +37,15 @@ fs::path tempDir() {
   return dir;
 }
 
-// Runs the scene sketch for `scene` headless; `env` is prepended to the command (e.g. P3D_PLAIN=1).
-SceneRun run(const std::string& scene, int frames = 1, const std::string& env = "") {
+// Runs the scene sketch for `scene` headless; `renderer` ("cpu", "gl" or "" for the default)
+// is passed as --renderer.
+SceneRun run(const std::string& scene, int frames = 1, const std::string& renderer = "") {
   SceneRun r;
-  std::string tag = scene + (env.empty() ? "" : "-plain");
+  std::string tag = scene + (renderer.empty() ? "" : "-" + renderer);
   fs::path png = tempDir() / (tag + ".png"), log = tempDir() / (tag + ".log");
-  std::string cmd = "cd '" + tempDir().string() + "' && " + env + " SHAPE_CASE=" + scene + " '" P3D_SHAPE_SCENE +
-                    "' --headless --frames " + std::to_string(frames) + " --out '" + png.string() + "' > '" +
-                    log.string() + "' 2>&1";
+  std::string cmd = "cd '" + tempDir().string() + "' && SHAPE_CASE=" + scene + " '" P3D_SHAPE_SCENE +
+                    "' --headless" + (renderer.empty() ? "" : " --renderer " + renderer) + " --frames " +
+                    std::to_string(frames) + " --out '" + png.string() + "' > '" + log.string() + "' 2>&1";
   int st = std::system(cmd.c_str());
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   std::ifstream in(log);
@@ -120,13 +121,6 @@ INSTANTIATE_TEST_SUITE_P(Methods, LitQuad,
 // Wound counter-clockwise: the auto normal is -z, the face is a back face, lit with -N = +z.
 INSTANTIATE_TEST_SUITE_P(BackFace, LitQuad,
                          ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(0), ::testing::Values(true)));
-
-TEST(ShapePixels, LitQuadWithTheOneShaderForEveryTerm) {
-  SceneRun r = run("lit_quad_1_0", 1, "P3D_PLAIN=1");
-  ASSERT_RAN(r);
-  EXPECT_NEAR(r.at(100, 75)[0], litQuad(200), 1.0);
-  EXPECT_NEAR(r.at(100, 75)[2], litQuad(80), 1.0);
-}
 
 TEST(ShapePixels, ConcavePolygonUnderLightsShowsItsFill) {
   // lights(): k_a 0.5 + k_d 0.5 (N.L = 1 toward the camera) = k_d, with k_a = k_d (spec §3).
@@ -267,8 +261,8 @@ TEST(ShapePixels, BatchedShapesLookTheSameAsSeparateDraws) {
 // face: only ambient, 200 * 50/255 = 39.2.
 class VanishingNormals : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 TEST_P(VanishingNormals, StayFiniteAndFollowTheDocumentedFallback) {
-  auto [method, plain] = GetParam();
-  SceneRun r = run("vanish_" + std::to_string(method) + "_0", 1, plain ? "P3D_PLAIN=1" : "");
+  auto [method, gl] = GetParam();  // gl: the GL renderer named (the default headless is the CPU's)
+  SceneRun r = run("vanish_" + std::to_string(method) + "_0", 1, gl ? "gl" : "");
   ASSERT_RAN(r);
   const double lit = 200 * (50.0 / 255 + 1), dark = 200 * 50.0 / 255;
   int bad = 0, below = 0;
@@ -336,13 +330,13 @@ TEST(ShapePixels, FlattenedNormalsFallBackToTheEye) {
 // Issue 5: three collinear or equal vertices draw nothing, under every shading method.
 TEST(ShapePixels, DegenerateTrianglesDrawNothing) {
   for (int method : {0, 1, 2}) {
-    for (const char* env : {"", "P3D_PLAIN=1"}) {
-      SceneRun r = run("degenerate_" + std::to_string(method) + "_0", 2, env);
+    for (const char* renderer : {"", "gl"}) {
+      SceneRun r = run("degenerate_" + std::to_string(method) + "_0", 2, renderer);
       ASSERT_RAN(r);
       int drawn = 0;
       for (int y = 0; y < 150; y++)
         for (int x = 0; x < 200; x++) drawn += !isBackground(r.at(x, y));
-      EXPECT_EQ(drawn, 0) << "method " << method << " " << env;
+      EXPECT_EQ(drawn, 0) << "method " << method << " " << renderer;
     }
   }
 }

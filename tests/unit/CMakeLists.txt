@@ -1,8 +1,6 @@
 # Unit tests: no GL, no window. The API runs against a recording renderer.
-add_executable(test_unit test_state.cpp test_mesh.cpp test_silhouette.cpp test_input.cpp test_shapes.cpp test_live.cpp
-                         test_cpu_raster.cpp test_cpu_vertex.cpp ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp
-                         ${CMAKE_SOURCE_DIR}/runtime/render/cpu_raster.cpp
-                         ${CMAKE_SOURCE_DIR}/runtime/render/cpu_vertex.cpp)  # (GL-free)
+add_executable(test_unit test_state.cpp test_mesh.cpp test_input.cpp test_shapes.cpp test_live.cpp
+                         ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp)
 target_include_directories(test_unit PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
 target_link_libraries(test_unit PRIVATE p3d_core GTest::gtest_main Threads::Threads)
 # The API declares the sketch callbacks; the unit tests are not a sketch, so give them bodies.
