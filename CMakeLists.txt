@@ -44,7 +44,11 @@ target_include_directories(glad PUBLIC runtime/third_party/glad/include)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
+# With them the lighting source the CPU renderer compiles as C++ (runtime/shading/lighting.h)
+# and the model ids (runtime/include/p3d_shading_ids.h): the GL shaders compile the same text.
 file(GLOB P3D_SHADERS CONFIGURE_DEPENDS runtime/render/shaders/*)
+list(APPEND P3D_SHADERS ${CMAKE_SOURCE_DIR}/runtime/shading/lighting.h
+     ${CMAKE_SOURCE_DIR}/runtime/include/p3d_shading_ids.h)
 set(P3D_SHADER_HEADER ${CMAKE_BINARY_DIR}/generated/shaders_embedded.h)
 string(REPLACE ";" "|" P3D_SHADER_LIST "${P3D_SHADERS}")
 add_custom_command(
@@ -91,16 +95,13 @@ if(EGL_FOUND)
 endif()
 # Never link libGL: GLFW loads it itself, and linking it breaks OSMesa. OSMesa and EGL are
 # not linked either: the backends dlopen them.
-# Threads: the CPU rasteriser's helper thread (render/cpu_raster.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
-# The C++ vertex pass must round as llvmpipe runs the GLSL (a product, then a sum): no
-# fused multiply-add, which GCC would otherwise form wherever the target has one.
-set_source_files_properties(runtime/render/cpu_vertex.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
-add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp)
+add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
+                       runtime/main/present.cpp)
 target_include_directories(p3d PRIVATE runtime)
 target_link_libraries(p3d PUBLIC p3d_gl p3d_cpu p3d_core)
 target_compile_options(p3d PRIVATE ${P3D_WARNINGS})

@@ -1,7 +1,7 @@
 // batch.cpp - see batch.h.
 #include "batch.h"
 
-#include "../light_terms.h"
+#include "../../shading/shade.h"
 
 namespace p3d::cpu {
 
@@ -20,7 +20,7 @@ bool sameUniforms(const DrawCall& a, const DrawCall& b) {
       m.roughness != n.roughness || m.iorN != n.iorN || m.iorK != n.iorK || m.specularModel != n.specularModel ||
       m.shadingMethod != n.shadingMethod)
     return false;
-  if (a.projection != b.projection || a.allTerms != b.allTerms || a.lights.enabled != b.lights.enabled ||
+  if (a.projection != b.projection || a.lights.enabled != b.lights.enabled ||
       a.lights.count != b.lights.count)
     return false;
   for (int i = 0; i < a.lights.count; i++)
@@ -69,10 +69,7 @@ constexpr size_t kMaxBatchVertices = 1 << 18;  // beyond, draw and start again
 std::string termsKey(const DrawCall& dc) {
   if (!dc.lights.enabled) return "unlit";
   std::string key = "lit";
-  for (int i = 0; i < dc.lights.count; i++) {
-    const SlotTerms t = lightTerms(dc.lights.light[size_t(i)], dc.material, dc.allTerms);
-    key += char('0' + (t.ambient | t.diffuse << 1 | t.specular << 2 | t.falloff << 3));
-  }
+  for (int i = 0; i < dc.lights.count; i++) key += char('0' + shading::lightFlags(dc.lights.light[size_t(i)], dc.material));
   return key;
 }
 

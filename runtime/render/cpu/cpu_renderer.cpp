@@ -124,6 +124,15 @@ class CpuRenderer final : public Renderer {
 
   void endFrame() override { flush(); }
 
+  // Contract C3: the resolved picture (RGBA8, GL's rows: the bottom one first).
+  FrameView frameView() override {
+    FrameView v;
+    v.width = w_, v.height = h_;
+    v.rgba = reinterpret_cast<const uint8_t*>(targets_.picture8.data());
+    v.topRowFirst = false;
+    return v;
+  }
+
   int samples() const override { return targets_.pattern.count; }
   std::string description() const override {
     return "CPU renderer (" + std::string(cpu::Lanes::name) + ", " + std::to_string(workers_.threads()) +

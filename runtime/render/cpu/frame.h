@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "../../core/renderer.h"
-#include "lighting_adapter.h"
+#include "../../shading/shade.h"
 
 namespace p3d::cpu {
 

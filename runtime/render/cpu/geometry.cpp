@@ -216,11 +216,7 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
   st.blend = g ? translucent(g->colors) : !(m.fill.a >= 1.0f);
   st.orthographic = dc.projection[2][3] == 0.0f;  // w does not depend on z: parallel
   st.material = shading::materialParams(m);
-  if (lit)
-    for (int i = 0; i < dc.lights.count; i++) {
-      const shading::LightParams lp = shading::lightParams(dc.lights.light[size_t(i)], m, dc.allTerms);
-      if (lp.any()) st.lights[st.lightCount++] = lp;
-    }
+  st.lightCount = shading::lightParams(dc.lights, m, st.lights);  // those that add something (C1)
   const uint32_t state = uint32_t(f.states.size());
   f.states.push_back(st);
   const int na = st.attributes, sides = st.twoSided ? 2 : 1;
