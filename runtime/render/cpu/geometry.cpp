@@ -300,12 +300,12 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
       }
       mp.kd = kd, mp.ka = ka;
       const vec3 N = unitNormal(nRaw, P);
-      auto shade = [&](float* o, vec3 normal) {
+      auto light = [&](float* o, vec3 normal) {
         const vec3 c = shading::shadePoint(mp, st.lights, st.lightCount, st.orthographic, P, normal);
         o[0] = c.r, o[1] = c.g, o[2] = c.b, o[3] = kd.a;
       };
-      if (needs_[k] & 1 || !st.twoSided) shade(out, N);
-      if (st.twoSided && needs_[k] & 2) shade(out + na, -N);  // back faces are lit with -N
+      if (needs_[k] & 1 || !st.twoSided) light(out, N);
+      if (st.twoSided && needs_[k] & 2) light(out + na, -N);  // back faces are lit with -N
     }
   });
 

@@ -349,7 +349,8 @@ class TileRaster {
     }
     const bool inside = cover == Cover::Inside, writeDepth = st.depthWrite && st.depthTest;
     bool all;  // every sample of the rectangle passed
-    if (id == kNone) all = walkRows<false, false, true, false>(cs, ss, id, w, writeDepth);
+    if (id == kNone) all = testEach ? walkRows<false, false, true, false>(cs, ss, id, w, writeDepth)
+                                    : walkRows<false, false, false, false>(cs, ss, id, w, writeDepth);
     else if (inside && !testEach) all = writeDepth ? walkRows<true, true, false, true>(cs, ss, id, w, true)
                                                    : walkRows<true, true, false, false>(cs, ss, id, w, false);
     else if (inside) all = walkRows<true, true, true, true>(cs, ss, id, w, writeDepth);
@@ -442,7 +443,7 @@ class TileRaster {
         // Shaded now (translucent, text, round points): in draw order, blended.
         F4 rgba[4];
         I4 keep = ones;
-        shade(ss, px, py, bits(any), rgba, &keep);
+        colourAt(ss, px, py, bits(any), rgba, &keep);
         const I4 packed = Float ? L::splatI(0) : pack(rgba);
         for (int s = 0; s < S; s++) {
           const I4 m = pass[s] & keep;
@@ -495,7 +496,7 @@ class TileRaster {
           if (uint32_t(one) == kNone) continue;
           ShadeSetup& ss = x_.setups[uint32_t(one)];
           F4 rgba[4];
-          shade(ss, x0_ + lx, y0_ + ly, 15, rgba, nullptr);
+          colourAt(ss, x0_ + lx, y0_ + ly, 15, rgba, nullptr);
           const I4 packed = Float ? L::splatI(0) : pack(rgba);
           for (int s = 0; s < S; s++) {
             writeSamples(*ss.state, s, idx, ones, rgba, packed, true);
@@ -515,7 +516,7 @@ class TileRaster {
             for (int s = 0; s < S; s++) m[s] = ids[s] == mine, anyLane = anyLane | m[s];
             ShadeSetup& ss = x_.setups[id];
             F4 rgba[4];
-            shade(ss, x0_ + lx, y0_ + ly, bits(anyLane), rgba, nullptr);
+            colourAt(ss, x0_ + lx, y0_ + ly, bits(anyLane), rgba, nullptr);
             const I4 packed = Float ? L::splatI(0) : pack(rgba);
             for (int s = 0; s < S; s++) {
               if (!bits(m[s])) continue;
@@ -532,7 +533,7 @@ class TileRaster {
   }
 
   // --- colour ---
-  void shade(ShadeSetup& ss, int px, int py, int lanesNeeded, F4 rgba[4], I4* keep) {
+  void colourAt(ShadeSetup& ss, int px, int py, int lanesNeeded, F4 rgba[4], I4* keep) {
     if (ss.state->shading == Shading::Interpolated) interpolateColour(ss, px, py, rgba, keep);
     else if (ss.state->shading == Shading::PerPixel) phongShade(ss, px, py, rgba, lanesNeeded);
     else glyphColour(ss, px, py, rgba, lanesNeeded);
