@@ -74,6 +74,14 @@ add_library(p3d_cpu STATIC ${P3D_CPU_SOURCES})
 target_include_directories(p3d_cpu PRIVATE runtime)
 target_link_libraries(p3d_cpu PUBLIC p3d_core Threads::Threads)
 target_compile_options(p3d_cpu PRIVATE ${P3D_WARNINGS} -ffp-contract=off)
+# GCC 12's interprocedural mod/ref analysis drops the stores of an array of lane structs that
+# the called function then reads (Debian 12's GCC 12.2, in the plain C++ lanes at -O2/-O3:
+# CpuRaster.SseLanesEqualTheScalarLanes fails without this flag). Off for this library.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-ipa-modref P3D_HAVE_NO_IPA_MODREF)
+if(P3D_HAVE_NO_IPA_MODREF)
+  target_compile_options(p3d_cpu PRIVATE -fno-ipa-modref)
+endif()
 
 # --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
 file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)

@@ -48,6 +48,7 @@ class CpuRenderer final : public Renderer {
       return false;
     }
     frame_.bins.assign(size_t(targets_.tiles()), {});
+    scalar_ = o.scalarLanes;
     geometry_.init(w, h, targets_.pattern, workers_);
     return true;
   }
@@ -135,7 +136,7 @@ class CpuRenderer final : public Renderer {
 
   int samples() const override { return targets_.pattern.count; }
   std::string description() const override {
-    return "CPU renderer (" + std::string(cpu::Lanes::name) + ", " + std::to_string(workers_.threads()) +
+    return "CPU renderer (" + std::string(scalar_ ? cpu::Scalar::name : cpu::Lanes::name) + ", " + std::to_string(workers_.threads()) +
            " threads), " + std::to_string(targets_.pattern.count) + "x MSAA";
   }
 
@@ -171,9 +172,9 @@ class CpuRenderer final : public Renderer {
     double busy[2][2] = {};  // per thread: raster, resolve (ms)
     workers_.forEach(size_t(targets_.tiles()), [&](size_t tile, int thread) {
       const auto t0 = Clock::now();
-      cpu::rasterTile(frame_, targets_, int(tile), scratch_[thread]);
+      cpu::rasterTile(frame_, targets_, int(tile), scratch_[thread], scalar_);
       const auto t1 = Clock::now();
-      cpu::resolveTile(targets_, int(tile));
+      cpu::resolveTile(targets_, int(tile), scalar_);
       busy[thread][0] += std::chrono::duration<double, std::milli>(t1 - t0).count();
       busy[thread][1] += msSince(t1);
     });
@@ -187,6 +188,7 @@ class CpuRenderer final : public Renderer {
   }
 
   int w_ = 0, h_ = 0;
+  bool scalar_ = false;
   cpu::Workers workers_;
   cpu::Targets targets_;
   cpu::Frame frame_;

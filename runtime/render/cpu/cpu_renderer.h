@@ -15,6 +15,7 @@ namespace p3d {
 
 struct CpuRendererOptions {
   bool floatTargets = false;  // colours kept as floats (P3D_FLOAT_TARGETS=1): readPixelsFloat() unrounded
+  bool scalarLanes = false;   // tests: the rasteriser's plain C++ lanes instead of SSE2 (render/cpu/simd.h)
 };
 
 // A width x height renderer with `samples` per pixel (1, 2, 4 or 8; others round up, above 8
