@@ -20,6 +20,7 @@ struct SketchRun {
   int mouseX = 0, mouseY = 0;
   int frames = 1;
   Keys keys;
+  std::string extraArgs;  // more command-line options (" --samples 2")
 };
 
 SketchRun at(const std::string& sketch, int x, int y, int frames = 1, Keys keys = {});

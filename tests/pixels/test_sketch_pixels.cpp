@@ -72,6 +72,12 @@ struct Tolerance {
 };
 constexpr Tolerance kSingleSample{"1x", false, 1, 0.002, -0.01, 0.01};
 constexpr Tolerance kMultisample{"msaa", true, 1, 0.03, -0.01, 0.40};
+// 3. The sketches as they are (2x, Processing's default, the CPU renderer's) against the
+//    reference drawn at the same standard 2x pattern (p3dref::Scene::samples): every interior
+//    pixel, edges between triangles included, is the mean of its two samples' triangle
+//    colours at the pixel centre in both, so the bound is one level everywhere inside the
+//    silhouette. Coverage is counted the same way (any sample): within 1% of the silhouette.
+constexpr Tolerance kDefault2x{"2x", false, 1, 0.01, -0.01, 0.01};
 
 const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir("p3d-pixels-"));
 
@@ -83,7 +89,7 @@ bool runSketch(const std::string& binDir, const SketchRun& r, const std::string&
   for (const auto& [frame, key] : r.keys) events += std::to_string(frame) + " key " + key + "\n";
   return p3dpixels::runSketch((fs::path(binDir) / r.sketch).string(),
                               "--frames " + std::to_string(r.frames) + " --mouse " +
-                                  std::to_string(r.mouseX) + "," + std::to_string(r.mouseY),
+                                  std::to_string(r.mouseX) + "," + std::to_string(r.mouseY) + r.extraArgs,
                               events, tag, img, error);
 }
 
@@ -202,12 +208,16 @@ std::vector<Case> cases() {
   };
 }
 
-void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol) {
+void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol, int refSamples = 1,
+               const std::string& extraArgs = "") {
   p3d::Image run;
   std::string error;
   const std::string tag = c.name + "-" + tol.label;
-  ASSERT_TRUE(runSketch(binDir, c.run, tag, run, error)) << error;
-  const Scene scene = sceneFor(c.run);
+  SketchRun r = c.run;
+  r.extraArgs = extraArgs;
+  ASSERT_TRUE(runSketch(binDir, r, tag, run, error)) << error;
+  Scene scene = sceneFor(c.run);
+  scene.samples = refSamples;
   const p3dref::Image ref = p3dref::render(scene);
   ASSERT_EQ(run.width, ref.width);
   ASSERT_EQ(run.height, ref.height);
@@ -242,6 +252,11 @@ auto caseName = [](const ::testing::TestParamInfo<Case>& i) { return i.param.nam
 class SketchPixels : public ::testing::TestWithParam<Case> {};
 TEST_P(SketchPixels, MatchesReference) { checkCase(GetParam(), P3D_BIN_DIR, kMultisample); }
 INSTANTIATE_TEST_SUITE_P(Chapter, SketchPixels, ::testing::ValuesIn(cases()), caseName);
+
+// The same sketches at 2x (the default) against the reference at the same 2x pattern.
+class Default2xPixels : public ::testing::TestWithParam<Case> {};
+TEST_P(Default2xPixels, MatchesReferenceAt2x) { checkCase(GetParam(), P3D_BIN_DIR, kDefault2x, 2, " --samples 2"); }
+INSTANTIATE_TEST_SUITE_P(Chapter, Default2xPixels, ::testing::ValuesIn(cases()), caseName);
 
 // The same sketches single-sampled: a much tighter check of lighting, mesh and raster.
 class SingleSamplePixels : public ::testing::TestWithParam<Case> {};

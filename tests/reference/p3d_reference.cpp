@@ -299,12 +299,17 @@ Image render(const Scene& scene, const Variant& variant) {
   const Projection proj = defaultProjection(W, H);
   const double nearPlane = eyeZ(H) / 10;
 
-  std::vector<Vec3> color(size_t(W) * H, Vec3{scene.background / 255, scene.background / 255,
-                                                 scene.background / 255});
-  std::vector<double> depth(size_t(W) * H, 1.0);  // cleared to the far plane (NDC z = 1)
-  std::vector<int> owner(size_t(W) * H, -1);
-  std::vector<int> ownerTriangle(size_t(W) * H, -1);
-  std::vector<double> edgeDist(size_t(W) * H, std::numeric_limits<double>::infinity());
+  // Sample positions within a pixel, in these image coordinates (row 0 at the top, y down):
+  // the centre, or the 2x pattern's (0.75, 0.75) and (0.25, 0.25) with window y up.
+  const int S = scene.samples == 2 ? 2 : 1;
+  const double sampleX[2] = {S == 2 ? 0.75 : 0.5, 0.25}, sampleY[2] = {S == 2 ? 1 - 0.75 : 0.5, 1 - 0.25};
+  // Per sample (pixel index * S + s).
+  std::vector<Vec3> color(size_t(W) * H * S, Vec3{scene.background / 255, scene.background / 255,
+                                                     scene.background / 255});
+  std::vector<double> depth(size_t(W) * H * S, 1.0);  // cleared to the far plane (NDC z = 1)
+  std::vector<int> owner(size_t(W) * H * S, -1);
+  std::vector<int> ownerTriangle(size_t(W) * H * S, -1);
+  std::vector<double> edgeDist(size_t(W) * H * S, std::numeric_limits<double>::infinity());
   // Per pixel and sphere draw: the colour range over the pixel square (see Pixel::lo/hi) and
   // over the triangles within kEdgeAmbiguity of the centre (Pixel::nearLo/nearHi).
   struct Envelope {
@@ -436,25 +441,32 @@ Image render(const Scene& scene, const Variant& variant) {
       };
       const int x0 = std::max(0, int(std::floor(minX))), x1 = std::min(W - 1, int(std::ceil(maxX)));
       const int y0 = std::max(0, int(std::floor(minY))), y1 = std::min(H - 1, int(std::ceil(maxY)));
+      // Barycentric weights at (x, y) from edge functions (same sign convention as `area`).
+      auto weights = [&](double x, double y, double& wa, double& wb, double& wc) {
+        wa = ((b.x - x) * (c.y - y) - (c.x - x) * (b.y - y)) / area;
+        wb = ((c.x - x) * (a.y - y) - (a.x - x) * (c.y - y)) / area;
+        wc = 1 - wa - wb;
+      };
       for (int py = y0; py <= y1; py++) {
         for (int px = x0; px <= x1; px++) {
-          const double x = px + 0.5, y = py + 0.5;
-          // Barycentric weights from edge functions (same sign convention as `area`).
-          double wa = ((b.x - x) * (c.y - y) - (c.x - x) * (b.y - y)) / area;
-          double wb = ((c.x - x) * (a.y - y) - (a.x - x) * (c.y - y)) / area;
-          double wc = 1 - wa - wb;
+          double wa, wb, wc;  // at the pixel centre: the colour of every sample it covers
+          weights(px + 0.5, py + 0.5, wa, wb, wc);
           if (front) envelopeUpdate(px, py, wa, wb, wc);
-          // Inclusive on edges: a centre exactly on a shared edge may be drawn twice, which is
-          // harmless (same depth and colour), while it can never fall into a gap.
-          if (wa < 0 || wb < 0 || wc < 0) continue;
-          const double z = wa * a.z + wb * b.z + wc * c.z;  // NDC z is affine on screen
-          const size_t idx = size_t(py) * W + px;
-          if (z > 1 || z > depth[idx]) continue;  // depth test LEQUAL
-          color[idx] = colorAt(wa, wb, wc);
-          depth[idx] = z;
-          owner[idx] = int(si);
-          ownerTriangle[idx] = int(ti);
-          edgeDist[idx] = std::min({wa * ga, wb * gb, wc * gc});
+          for (int s = 0; s < S; s++) {
+            double sa, sb, sc;
+            weights(px + sampleX[s], py + sampleY[s], sa, sb, sc);
+            // Inclusive on edges: a sample exactly on a shared edge may be drawn twice, which
+            // is harmless (same depth and colour), while it can never fall into a gap.
+            if (sa < 0 || sb < 0 || sc < 0) continue;
+            const double z = sa * a.z + sb * b.z + sc * c.z;  // NDC z is affine on screen
+            const size_t idx = (size_t(py) * W + px) * S + size_t(s);
+            if (z > 1 || z > depth[idx]) continue;  // depth test LEQUAL
+            color[idx] = colorAt(wa, wb, wc);
+            depth[idx] = z;
+            owner[idx] = int(si);
+            ownerTriangle[idx] = int(ti);
+            edgeDist[idx] = std::min({sa * ga, sb * gb, sc * gc});
+          }
         }
       }
     }
@@ -465,17 +477,34 @@ Image render(const Scene& scene, const Variant& variant) {
   img.width = W;
   img.height = H;
   img.pixels.resize(size_t(W) * H);
+  // The sphere every sample of pixel (x, y) shows, or -2 when they differ (-1: background).
+  auto pixelOwner = [&](int x, int y) {
+    const size_t i = (size_t(y) * W + x) * S;
+    int o = owner[i];
+    for (int s = 1; s < S; s++)
+      if (owner[i + size_t(s)] != o) o = -2;
+    return o;
+  };
   for (int y = 0; y < H; y++) {
     for (int x = 0; x < W; x++) {
       const size_t idx = size_t(y) * W + x;
       Pixel& p = img.pixels[idx];
-      for (int k = 0; k < 3; k++) {
-        p.exact[k] = std::min(std::max(color[idx][k], 0.0), 1.0) * 255;
+      for (int k = 0; k < 3; k++) {  // the mean of the samples, each clamped as it is stored
+        double sum = 0;
+        for (int s = 0; s < S; s++) sum += std::min(std::max(color[idx * S + size_t(s)][k], 0.0), 1.0) * 255;
+        p.exact[k] = sum / S;
         p.rgb[k] = std::round(p.exact[k]);
       }
-      p.sphere = owner[idx];
-      p.triangle = ownerTriangle[idx];
-      p.edgeDistance = edgeDist[idx];
+      // The first covered sample's sphere and triangle (S = 1: the centre's).
+      size_t first = idx * S;
+      for (int s = 0; s < S; s++)
+        if (owner[idx * S + size_t(s)] >= 0) {
+          first = idx * S + size_t(s);
+          break;
+        }
+      p.sphere = owner[first];
+      p.triangle = ownerTriangle[first];
+      p.edgeDistance = edgeDist[first];
       p.nearLo = p.nearHi = p.exact;
       if (p.sphere >= 0) {
         const Envelope& e = envelope[size_t(p.sphere)][idx];
@@ -489,13 +518,12 @@ Image render(const Scene& scene, const Variant& variant) {
           }
         }
       }
-      p.covered = owner[idx] >= 0;
-      bool interior = p.covered;
+      p.covered = owner[first] >= 0;
+      bool interior = p.covered && pixelOwner(x, y) == p.sphere;
       for (int dy = -1; dy <= 1 && interior; dy++) {
         for (int dx = -1; dx <= 1 && interior; dx++) {
           int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= W || ny >= H || owner[size_t(ny) * W + nx] != p.sphere)
-            interior = false;
+          if (nx < 0 || ny < 0 || nx >= W || ny >= H || pixelOwner(nx, ny) != p.sphere) interior = false;
         }
       }
       p.interior = interior;

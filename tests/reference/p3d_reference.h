@@ -99,6 +99,12 @@ struct Scene {
   int width = 400, height = 300;
   double background = 32;  // background(gray)
   std::vector<SphereDraw> spheres;
+  // 1: one sample at each pixel centre. 2: the standard 2x pattern (D3D's, which GL drivers
+  // report: (0.75, 0.75) and (0.25, 0.25) from a pixel's lower-left corner, window y up),
+  // Processing's default smooth(): each sample is covered and depth-tested at its own
+  // position and takes its triangle's colour at the pixel centre (multisampling without
+  // sample shading, as GL defines it); a pixel is the mean of its samples.
+  int samples = 1;
 };
 
 // sphereDetail(ures, vres) clamping: ures < 3 -> 3, vres < 2 -> 2.
@@ -152,8 +158,8 @@ struct Pixel {
   // triangle ("flat"), so MSAA must give the centre value itself.
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
   int triangles = 0;
-  bool covered = false;   // the pixel centre lies inside some front or back triangle
-  bool interior = false;  // the 3x3 neighbourhood's centres are all covered by the same sphere
+  bool covered = false;   // the pixel centre (2x: a sample) lies inside some front or back triangle
+  bool interior = false;  // the 3x3 neighbourhood's centres (samples) all covered by the same sphere
   int sphere = -1;        // index of the sphere draw seen at the centre, -1 = background
   // Distance in pixels from the centre to the nearest edge of the triangle seen there
   // (+inf for the background). Under flat shading a centre closer to an edge than the GPU's

@@ -163,7 +163,9 @@ TEST(CpuRaster, DepthTestLessOrEqualKeepsTies) {
 // Near and far clipping: one triangle over the whole 8x8 window whose window depth runs
 // linearly from -0.5 at x = 0 to 1.5 at x = 8 (z = 1 - 2 depth: z = 2 at x = 0, -2 at x = 8).
 // GL clips it to 0 <= depth <= 1, i.e. 2 <= x <= 6: the pixel centres 2.5 .. 5.5 are drawn,
-// 1.5 (depth -0.125) and 6.5 (1.125) are not, on every row.
+// 1.5 (depth -0.125) and 6.5 (1.125) are not, on every row. (A sample beyond the far plane
+// would also fail the depth test against the cleared depth 1, as in GL; in front of the near
+// plane only the clipper keeps it out.)
 TEST(CpuRaster, ClipsToTheNearAndFarPlanes) {
   auto z = [](float x) { return 1.0f - 2.0f * (-0.5f + x / 4.0f); };
   Scene s(8, 8, 1);

@@ -221,20 +221,38 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
   f.states.push_back(st);
   const int na = st.attributes, sides = st.twoSided ? 2 : 1;
 
+  // A culled sphere: only the facets that can face the eye (facing.h), and their vertices.
+  const uint32_t* ids = nullptr;            // the mesh vertex of each vertex here (null: all)
+  const uint32_t* meshTriangles = mesh.triangles.data();
+  size_t n = size_t(mesh.vertexCount()), nt = mesh.triangles.size() / 3;
+  // (An affine modelview only: a projective one, such as a planar shadow's, has no eye point
+  // in object space to choose by; every facet is then set up and the winding decides.)
+  const glm::mat4& mv = dc.modelview;
+  const bool affine = mv[0][3] == 0 && mv[1][3] == 0 && mv[2][3] == 0 && mv[3][3] == 1;
+  if (dc.cullBackFaces && mesh.sphereU >= 3 && !g && affine) {
+    const glm::mat4 toObject = glm::inverse(mv);
+    const glm::vec3 eyeInObject(toObject * (st.orthographic ? glm::vec4(0, 0, 1, 0) : glm::vec4(0, 0, 0, 1)));
+    if (std::isfinite(eyeInObject.x) && std::isfinite(eyeInObject.y) && std::isfinite(eyeInObject.z)) {
+      const FrontFacets::Selection& sel = facets_.select(mesh, eyeInObject, st.orthographic);
+      ids = sel.vertices.data(), n = sel.vertices.size();
+      meshTriangles = sel.triangles.data(), nt = sel.triangles.size() / 3;
+    }
+  }
+  auto meshId = [&](size_t k) { return ids ? size_t(ids[k]) : k; };
+
   // 1. Every vertex to clip space and (inside the clip volume) to the window.
-  const size_t n = size_t(mesh.vertexCount());
   const uint32_t base = uint32_t(f.vertices.size());
   const size_t attrBase = f.attributes.size();
   f.vertices.resize(base + n);
   f.attributes.resize(attrBase + n * size_t(na) * size_t(sides));
   clip_.resize(n);
   outcode_.resize(n);
-  std::vector<vec3> eye(n);
+  eye_.resize(n);
   workers_->forRanges(n, 4096, [&](size_t b, size_t e) {
     for (size_t k = b; k < e; k++) {
       vec3 ec;
-      const vec4 c = toClip(dc, &mesh.positions[3 * k], &ec);
-      eye[k] = ec;
+      const vec4 c = toClip(dc, &mesh.positions[3 * meshId(k)], &ec);
+      eye_[k] = ec;
       clip_[k] = c;
       outcode_[k] = outcode(c, guardX_, guardY_);
       RasterVertex& v = f.vertices[base + k];
@@ -255,9 +273,8 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
   const size_t firstTriangle = f.triangles.size();
   std::vector<uint32_t> clipped;  // mesh triangles to clip, in order
   std::vector<size_t> clippedAt;  // where they go in f.triangles
-  const size_t nt = mesh.triangles.size() / 3;
   for (size_t t = 0; t < nt; t++) {
-    const uint32_t* id = &mesh.triangles[3 * t];
+    const uint32_t* id = &meshTriangles[3 * t];
     if (id[0] >= n || id[1] >= n || id[2] >= n) continue;
     const uint8_t o0 = outcode_[id[0]], o1 = outcode_[id[1]], o2 = outcode_[id[2]];
     if (o0 & o1 & o2) continue;  // wholly outside one plane
@@ -282,17 +299,18 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
     for (size_t k = b; k < e; k++) {
       if (!needs_[k]) continue;
       float* out = &f.attributes[attrBase + k * size_t(na) * size_t(sides)];
-      const vec4 kd = g ? vec4(g->colors[4 * k], g->colors[4 * k + 1], g->colors[4 * k + 2], g->colors[4 * k + 3]) : m.fill;
-      const vec3 ka = g ? vec3(g->ambients[3 * k], g->ambients[3 * k + 1], g->ambients[3 * k + 2]) : m.ambient;
+      const size_t i = meshId(k);
+      const vec4 kd = g ? vec4(g->colors[4 * i], g->colors[4 * i + 1], g->colors[4 * i + 2], g->colors[4 * i + 3]) : m.fill;
+      const vec3 ka = g ? vec3(g->ambients[3 * i], g->ambients[3 * i + 1], g->ambients[3 * i + 2]) : m.ambient;
       if (!lit) {  // p3d_unlit.vert
         for (int c = 0; c < 4; c++) out[c] = kd[c];
         continue;
       }
       // Flat shading lights the triangle's centroid (the same for its three copies).
-      const vec3 P = flat ? vec3(transformPoint(dc.modelview, mesh.centroids[3 * k], mesh.centroids[3 * k + 1],
-                                                mesh.centroids[3 * k + 2]))
-                          : eye[k];
-      const vec3 nRaw = transform(dc.normalMatrix, &mesh.normals[3 * k]);
+      const vec3 P = flat ? vec3(transformPoint(dc.modelview, mesh.centroids[3 * i], mesh.centroids[3 * i + 1],
+                                                mesh.centroids[3 * i + 2]))
+                          : eye_[k];
+      const vec3 nRaw = transform(dc.normalMatrix, &mesh.normals[3 * i]);
       if (phong) {  // p3d_phong.vert: P and the normal as they are, interpolated per pixel
         const float v[13] = {P.x, P.y, P.z, nRaw.x, nRaw.y, nRaw.z, kd.r, kd.g, kd.b, kd.a, ka.r, ka.g, ka.b};
         std::copy_n(v, na, out);
@@ -316,7 +334,7 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
     size_t next = 0;
     for (size_t i = 0; i < clipped.size(); i++) {
       for (; next < clippedAt[i] - firstTriangle; next++) f.triangles.push_back(kept[next]);
-      const uint32_t* id = &mesh.triangles[3 * size_t(clipped[i])];
+      const uint32_t* id = &meshTriangles[3 * size_t(clipped[i])];
       ClipVertex in[3];
       for (int k = 0; k < 3; k++) {
         in[k].clip = clip_[id[k]];

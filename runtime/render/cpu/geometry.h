@@ -8,6 +8,7 @@
 // clipClass() and clipTriangle() where it crosses the near or far plane or the guard band,
 // and bin() into tiles.
 #pragma once
+#include "facing.h"
 #include "frame.h"
 #include "workers.h"
 
@@ -42,7 +43,9 @@ class Geometry {
   SamplePattern pattern_;
   Workers* workers_ = nullptr;
   // Scratch, kept between draws.
+  FrontFacets facets_;
   std::vector<glm::vec4> clip_;
+  std::vector<glm::vec3> eye_;
   std::vector<uint8_t> outcode_, needs_;
   std::vector<uint32_t> ids_;
 };

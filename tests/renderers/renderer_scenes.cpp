@@ -1,8 +1,8 @@
-// raycast_scenes.cpp - test sketch: frame 2c+1 draws config c's sphere as coverage only
-// (unlit white on black: each pixel's value is 255 * covered samples / 4), frame 2c+2 the
-// same sphere lit and shaded (see raycast_configs.h). Run with --out 'dir/f-####.png'.
+// renderer_scenes.cpp - test sketch: frame 2c+1 draws config c's sphere as coverage only
+// (unlit white on black: each pixel's value is 255 * covered samples / samples), frame 2c+2
+// the same sphere lit and shaded (see scene_configs.h). Run with --out 'dir/f-####.png'.
 #include "processing.h"
-#include "raycast_configs.h"
+#include "scene_configs.h"
 
 void setup() {
   size(400, 300, P3D);
@@ -11,7 +11,7 @@ void setup() {
 
 void draw() {
   const int n = frameCount - 1;
-  const raycast::Config k = raycast::config((n / 2) % raycast::kConfigCount);
+  const scenes::Config k = scenes::config((n / 2) % scenes::kConfigCount);
   if (k.ortho) ortho();
   sphereDetail(k.ures, k.vres);
   if (n % 2 == 0) {

@@ -1,12 +1,12 @@
-// raycast_configs.h - the scenes the ray-caster test renders both ways (fast path and mesh
-// path): sphere details from 3 to 200 (and uneven ures x vres), every shading method, every
-// specular model, light directions from five mouse positions, sizes and places on screen,
-// perspective and ortho. Shared by the test sketch (raycast_scenes.cpp) and the test.
+// scene_configs.h - the 87 sphere scenes the renderer comparison draws with both renderers
+// (test_renderers.cpp): sphere details from 3 to 200 (and uneven ures x vres), every shading
+// method, every specular model, light directions from five mouse positions, sizes and places
+// on screen, perspective and ortho. Shared by the test sketch (renderer_scenes.cpp) and the test.
 #pragma once
 #include <cstdio>
 #include <string>
 
-namespace raycast {
+namespace scenes {
 
 struct Config {
   int ures, vres;
@@ -53,4 +53,4 @@ inline std::string describe(const Config& k) {
   return b;
 }
 
-}  // namespace raycast
+}  // namespace scenes
