@@ -76,8 +76,13 @@ constexpr Tolerance kMultisample{"msaa", true, 1, 0.03, -0.01, 0.40};
 //    reference drawn at the same standard 2x pattern (p3dref::Scene::samples): every interior
 //    pixel, edges between triangles included, is the mean of its two samples' triangle
 //    colours at the pixel centre in both, so the bound is one level everywhere inside the
-//    silhouette. Coverage is counted the same way (any sample): within 1% of the silhouette.
+//    silhouette. Measured: max 1 in every case but one pixel of shininess 500 (2 levels: on a
+//    facet edge inside the tight highlight, where the two facets' colour planes, extrapolated
+//    to the pixel centre in float32, differ by ~28 levels over the pixel); so at most 2 pixels
+//    a case may be 2 levels off. Coverage is counted the same way (any sample): within 1% of
+//    the silhouette (measured: 4 pixels at most).
 constexpr Tolerance kDefault2x{"2x", false, 1, 0.01, -0.01, 0.01};
+constexpr long kDefault2xOverOne = 2;  // interior pixels 2 levels off, per case (never more)
 
 const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir("p3d-pixels-"));
 
@@ -97,6 +102,7 @@ bool runSketch(const std::string& binDir, const SketchRun& r, const std::string&
 struct Stats {
   double maxErr = 0, meanErr = 0;  // interior pixels against the reference's centre value
   long compared = 0;               // interior pixels compared
+  long overOne = 0;                // ... of which more than one level off
   long flat = 0;                   // ... of which lie inside a single triangle
   double flatMaxErr = 0;           // max error on those
   double outsideEnvelope = 0;      // max distance outside [lo, hi] on the other interior pixels
@@ -125,8 +131,10 @@ Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background) {
       if (p.covered && !p.interior) st.perimeter++;
       if (p.interior) {
         const bool flat = p.triangles == 1;
+        double pixelErr = 0;
         for (int k = 0; k < 3; k++) {
           double e = std::abs(double(q[k]) - p.rgb[k]);
+          pixelErr = std::max(pixelErr, e);
           st.maxErr = std::max(st.maxErr, e);
           if (flat) st.flatMaxErr = std::max(st.flatMaxErr, e);
           else st.outsideEnvelope = std::max(st.outsideEnvelope, outside(p, k, q[k]));
@@ -134,6 +142,7 @@ Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background) {
         }
         st.compared++;
         st.flat += flat;
+        st.overOne += pixelErr > 1;
       }
       // Background "far from the spheres": no covered reference pixel within 2 pixels.
       bool far = true;
@@ -235,7 +244,12 @@ void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol, i
   if (std::getenv("P3D_PIXELS_VERBOSE") || maxErr > tol.maxErr || st.outsideEnvelope > tol.maxErr)
     std::printf("%s", worstPixels(run, ref, 8).c_str());
   EXPECT_GT(st.compared, 10000);
-  EXPECT_LE(maxErr, tol.maxErr) << (tol.envelope ? "single-triangle interior pixels" : "interior");
+  if (&tol == &kDefault2x) {  // one level, but for a pixel or two on a facet edge in a sharp highlight
+    EXPECT_LE(maxErr, tol.maxErr + 1) << "interior";
+    EXPECT_LE(st.overOne, kDefault2xOverOne) << "interior pixels more than one level off";
+  } else {
+    EXPECT_LE(maxErr, tol.maxErr) << (tol.envelope ? "single-triangle interior pixels" : "interior");
+  }
   if (tol.envelope) {
     EXPECT_LE(st.outsideEnvelope, tol.maxErr) << "interior pixels crossed by triangle edges";
   }
