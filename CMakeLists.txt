@@ -46,17 +46,20 @@ set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
 # With them the lighting source the CPU renderer compiles as C++ (runtime/shading/lighting.h)
 # and the model ids (runtime/include/p3d_shading_ids.h): the GL shaders compile the same text.
+# p3d_embed_shaders(<header> <files...>) writes them into <header> (tests/shading embeds an
+# edited copy the same way).
+function(p3d_embed_shaders header)
+  string(REPLACE ";" "|" list "${ARGN}")
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${header} -DFILES=${list} -P ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+    DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+    COMMENT "Embedding shaders into ${header}" VERBATIM)
+endfunction()
 file(GLOB P3D_SHADERS CONFIGURE_DEPENDS runtime/render/shaders/*)
 list(APPEND P3D_SHADERS ${CMAKE_SOURCE_DIR}/runtime/shading/lighting.h
      ${CMAKE_SOURCE_DIR}/runtime/include/p3d_shading_ids.h)
-set(P3D_SHADER_HEADER ${CMAKE_BINARY_DIR}/generated/shaders_embedded.h)
-string(REPLACE ";" "|" P3D_SHADER_LIST "${P3D_SHADERS}")
-add_custom_command(
-  OUTPUT ${P3D_SHADER_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${P3D_SHADER_HEADER} -DFILES=${P3D_SHADER_LIST}
-          -P ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
-  DEPENDS ${P3D_SHADERS} runtime/render/embed_shaders.cmake
-  COMMENT "Embedding shaders" VERBATIM)
+p3d_embed_shaders(${CMAKE_BINARY_DIR}/generated/shaders_embedded.h ${P3D_SHADERS})
 
 # --- p3d_core: the Processing API and its state; no GL, no window (unit-testable) --------------
 file(GLOB P3D_CORE_SOURCES CONFIGURE_DEPENDS runtime/core/*.cpp runtime/api/*.cpp)
@@ -65,36 +68,50 @@ target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
 target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG Freetype::Freetype)
 target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
-# --- p3d_gl: the GL renderer and the platform backends (window: GLFW, headless: OSMesa) --------
-file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp runtime/platform/*.cpp)
+# --- p3d_platform: the backends (window: GLFW; headless GL: OSMesa, EGL) ------------------------
+file(GLOB P3D_PLATFORM_SOURCES CONFIGURE_DEPENDS runtime/platform/*.cpp)
 if(NOT OSMESA_FOUND)
-  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
+  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
 endif()
 if(NOT EGL_FOUND)
-  list(REMOVE_ITEM P3D_GL_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
+  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
 endif()
-add_library(p3d_gl STATIC ${P3D_GL_SOURCES} ${P3D_SHADER_HEADER})
-target_include_directories(p3d_gl PRIVATE runtime ${CMAKE_BINARY_DIR}/generated)
+add_library(p3d_platform STATIC ${P3D_PLATFORM_SOURCES})
 if(OSMESA_FOUND)
-  target_compile_definitions(p3d_gl PRIVATE P3D_HAVE_OSMESA=1)
-  target_include_directories(p3d_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_definitions(p3d_platform PRIVATE P3D_HAVE_OSMESA=1)
+  target_include_directories(p3d_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
 endif()
 if(EGL_FOUND)
-  target_compile_definitions(p3d_gl PRIVATE P3D_HAVE_EGL=1)
-  target_include_directories(p3d_gl PRIVATE ${EGL_INCLUDE_DIRS})
+  target_compile_definitions(p3d_platform PRIVATE P3D_HAVE_EGL=1)
+  target_include_directories(p3d_platform PRIVATE ${EGL_INCLUDE_DIRS})
 endif()
 # Never link libGL: GLFW loads it itself, and linking it breaks OSMesa. OSMesa and EGL are
 # not linked either: the backends dlopen them.
+target_link_libraries(p3d_platform PUBLIC p3d_core glad PkgConfig::GLFW ${CMAKE_DL_LIBS})
+target_compile_options(p3d_platform PRIVATE ${P3D_WARNINGS})
+
+# --- p3d_gl: the renderers (runtime/render) -----------------------------------------------------
+# p3d_add_renderers(<target> <generated dir> <sources...>): the one place the lighting source
+# is compiled in (as GLSL through the embedded header, as C++ by the CPU renderer);
+# tests/shading builds a second one from an edited copy.
 find_package(Threads REQUIRED)
-target_link_libraries(p3d_gl PUBLIC p3d_core glad PkgConfig::GLFW Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_options(p3d_gl PRIVATE ${P3D_WARNINGS})
+function(p3d_add_renderers target generated)
+  add_library(${target} STATIC ${ARGN} ${generated}/shaders_embedded.h)
+  target_include_directories(${target} PRIVATE ${generated})
+  target_link_libraries(${target} PUBLIC p3d_core p3d_platform glad Threads::Threads)
+  target_compile_options(${target} PRIVATE ${P3D_WARNINGS})
+endfunction()
+file(GLOB P3D_GL_SOURCES CONFIGURE_DEPENDS runtime/render/*.cpp)
+p3d_add_renderers(p3d_gl ${CMAKE_BINARY_DIR}/generated ${P3D_GL_SOURCES})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
-add_library(p3d STATIC runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
-                       runtime/main/present.cpp)
-target_include_directories(p3d PRIVATE runtime)
-target_link_libraries(p3d PUBLIC p3d_gl p3d_core)
-target_compile_options(p3d PRIVATE ${P3D_WARNINGS})
+add_library(p3d_runner OBJECT runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
+                              runtime/main/present.cpp)
+target_include_directories(p3d_runner PRIVATE runtime)
+target_link_libraries(p3d_runner PRIVATE p3d_core glad)
+target_compile_options(p3d_runner PRIVATE ${P3D_WARNINGS})
+add_library(p3d STATIC $<TARGET_OBJECTS:p3d_runner>)
+target_link_libraries(p3d PUBLIC p3d_gl p3d_platform p3d_core)
 
 # p3d_add_sketches(<dir>): each <dir>/<name>.cpp and <dir>/<name>/<name>.cpp (with every
 # .cpp beside it) becomes the executable <name>.
