@@ -12,3 +12,14 @@ if(OSMESA_FOUND)
   target_include_directories(bench_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_link_libraries(bench_platform PRIVATE glad ${CMAKE_DL_LIBS})
 endif()
+# The bench scenes (tests/bench/scenes/<name>.pde and .cpp) here and in processing.js in
+# headless Chromium, in one run (vs_processing_js.sh installs both on demand, outside the tree).
+add_custom_target(bench_vs_pjs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vs_processing_js.sh
+                                       --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} USES_TERMINAL)
+file(GLOB P3D_BENCH_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.pde)
+foreach(pde ${P3D_BENCH_SCENES})
+  get_filename_component(scene ${pde} NAME_WE)
+  if(TARGET ${scene})
+    add_dependencies(bench_vs_pjs ${scene})
+  endif()
+endforeach()
