@@ -3,12 +3,11 @@
 
 #include <glad/gl.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 
 #include "../core/message.h"
 #include "../render/gl_renderer.h"
+#include "software_gl.h"
 
 namespace p3d {
 
@@ -23,22 +22,7 @@ std::unique_ptr<Renderer> createCpu(int, int, int, const Options&, std::string& 
   return nullptr;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 }  // namespace
-
-bool isSoftwareGl(const std::string& glRenderer) {
-  // Mesa's llvmpipe and softpipe (and its old swrast), Google's SwiftShader, and WSL's GL,
-  // which is Mesa's D3D12 driver on "Microsoft Basic Render Driver" when there is no GPU.
-  static const char* const kSoftware[] = {"llvmpipe", "softpipe", "swrast", "swiftshader",
-                                          "microsoft basic render driver"};
-  const std::string r = lower(glRenderer);
-  return std::any_of(std::begin(kSoftware), std::end(kSoftware),
-                     [&](const char* s) { return r.find(s) != std::string::npos; });
-}
 
 Surface::Surface(const Options& options, std::string sketchName) : options_(options), name_(std::move(sketchName)) {}
 Surface::~Surface() {

@@ -7,7 +7,7 @@
 //              surfaceless. A headless CPU run never loads a GL library.
 //   window     GL when the window's GL_RENDERER is a hardware one; the CPU renderer, its
 //              picture shown through a texture, when it is a software rasteriser
-//              (isSoftwareGl: llvmpipe, softpipe, swrast, SwiftShader, the Microsoft Basic
+//              (software_gl.h: llvmpipe, softpipe, swrast, SwiftShader, the Microsoft Basic
 //              Render Driver of WSL), which draws these scenes slower than the CPU renderer.
 // Every fallback (no display, a backend or context that fails) prints one notice naming what
 // is used instead.
@@ -21,9 +21,6 @@
 #include "present.h"
 
 namespace p3d {
-
-// True when a GL_RENDERER string names a software rasteriser (case-insensitive substrings).
-bool isSoftwareGl(const std::string& glRenderer);
 
 class Surface {
  public:

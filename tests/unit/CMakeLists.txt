@@ -1,5 +1,5 @@
 # Unit tests: no GL, no window. The API runs against a recording renderer.
-add_executable(test_unit test_state.cpp test_mesh.cpp test_input.cpp test_shapes.cpp test_live.cpp
+add_executable(test_unit test_state.cpp test_mesh.cpp test_input.cpp test_shapes.cpp test_live.cpp test_options.cpp
                          ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp)
 target_include_directories(test_unit PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
 target_link_libraries(test_unit PRIVATE p3d_core GTest::gtest_main Threads::Threads)
