@@ -103,7 +103,7 @@ function glName(gl) {  // the GL under WebGL (SwiftShader, or a GPU)
       if (i >= 10) times.push(performance.now() - a);
     }
     times.sort(function (x, y) { return x - y; });
-    out.textContent = "RESULT median_ms=" + times[times.length >> 1].toFixed(3) + " startup_ms=" + startup.toFixed(1) +
+    out.textContent = "RESULT median_ms=" + times[times.length >> 1].toFixed(2) + " startup_ms=" + startup.toFixed(1) +
                       " gl=" + glName(gl);
   } catch (e) {
     out.textContent = "ERROR " + e;
