@@ -206,15 +206,16 @@ class GLRenderer final : public Renderer {
     return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
   }
 
-  // The frame resolved; finished, so that a frame's time is its real cost (llvmpipe renders
-  // at flush). Showing it is the platform side's (frameView()).
+  // The frame finished, so that a frame's time is its real cost (llvmpipe renders at flush).
+  // It is resolved only when it is looked at (frameView(), readPixels()): a headless frame
+  // that is not saved skips the resolve. Showing it is the platform side's (frameView()).
   void endFrame() override {
     immediate_.flush();
-    resolve();
     glFinish();
   }
 
   FrameView frameView() override {
+    resolve();
     FrameView v;
     v.width = w_;
     v.height = h_;
