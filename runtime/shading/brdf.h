@@ -2,7 +2,8 @@
 // and double: the independent reference. The renderers never include it: they run
 // runtime/shading/lighting.h, the same stable forms written once in float for C++ and GLSL,
 // which tests/brdf/test_shared.cpp holds to this text in double (`brdf` prints this one,
-// `brdf --float` that one). The corrections are derived in the comments below.
+// `brdf --float` that one). The corrections to the chapter's formulas are explained below
+// and in docs/shading/*.md, with their sources (Blinn 1977, Cook and Torrance 1982, pbrt-v4).
 //
 // Conventions shared by every function:
 //  * No input makes NaN or Inf: NaN, +-Inf, negative, denormal and huge arguments all give
@@ -110,7 +111,7 @@ template <typename T> T fresnelDielectric(T cosTheta, T n) {
   return detail::clampT(rs * rs * (T(1) + b * b) / T(2), T(0), T(1));
 }
 
-// Conductor (metal) with complex index eta = n + ik (spec 1.2): the same formula in complex
+// Conductor (metal) with complex index eta = n + ik: the same formula in complex
 // numbers (as pbrt-v4 FrComplex), w = eta cos t2 = sqrt(eta^2 - sin^2 t1) (principal root,
 // Re w >= 0 and Im w >= 0):
 //   Rs = |c - w|^2/|c + w|^2 = |eta^2 - 1|^2/|c + w|^4,
