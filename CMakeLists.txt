@@ -106,7 +106,7 @@ p3d_add_renderers(p3d_gl ${CMAKE_BINARY_DIR}/generated ${P3D_GL_SOURCES})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
 add_library(p3d_runner OBJECT runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
-                              runtime/main/present.cpp)
+                              runtime/main/present.cpp runtime/main/guard.cpp runtime/main/process_setup.cpp)
 target_include_directories(p3d_runner PRIVATE runtime)
 target_link_libraries(p3d_runner PRIVATE p3d_core glad)
 target_compile_options(p3d_runner PRIVATE ${P3D_WARNINGS})

@@ -85,6 +85,8 @@ std::vector<uint32_t> decodeUtf8(const std::string& s);
 // DejaVu Sans at Debian's path, else what fontconfig's fc-match names for "DejaVu Sans" /
 // "sans-serif". Empty when none is found (or the named file does not exist).
 std::string findDefaultFontPath();
+// The same; when none is found, `why` says what was wrong with the one P3D_FONT names.
+std::string findDefaultFontPath(std::string& why);
 // Names the font file to use instead of searching (before the first text()).
 void setFontFile(const std::string& path);
 

@@ -30,27 +30,32 @@ Surface::~Surface() {
   platform_.reset();
 }
 
-bool Surface::start(std::string& error) {
+int Surface::start(std::string& error) {
   const std::string& backend = options_.backend;
   if (options_.headless && backend == "window") {
     error = "--headless and the window backend exclude each other";
-    return false;
+    return 2;
   }
   const bool glBackend = backend == "osmesa" || backend == "egl";
   if (options_.renderer == "cpu" && glBackend && !options_.backendFromEnvironment) {
     error = "--renderer cpu draws without GL: --backend " + backend + " (headless GL) has nothing to do";
-    return false;
+    return 2;
   }
   if (options_.renderer == "cpu" && !kHaveCpuRenderer) {
     error = "--renderer cpu: the CPU renderer is not in this build";
-    return false;
+    return 2;
   }
+  if (!backend.empty()) askedBy_ = (options_.backendFromEnvironment ? "P3D_BACKEND=" : "--backend ") + backend;
   headless_ = options_.headless || glBackend;
   // An explicit --renderer cpu beats a P3D_BACKEND naming headless GL.
   headlessKind_ = glBackend && options_.renderer != "cpu" ? backend : "";
   if (!headless_) {
     std::string why;
     platform_ = createWindowPlatform(why);
+    if (!platform_ && !askedBy_.empty()) {
+      notice(name_ + ": " + askedBy_ + ": cannot open a window: " + why + "; not falling back to another backend");
+      return 1;
+    }
     if (!platform_) {
       headless_ = true;
       notice(name_ + ": " + why + "; running headless");
@@ -58,7 +63,7 @@ bool Surface::start(std::string& error) {
   }
   // Headless: the CPU renderer unless GL is asked for (by --renderer gl or by a GL backend).
   if (headless_) cpu_ = kHaveCpuRenderer && options_.renderer != "gl" && headlessKind_.empty();
-  return true;
+  return 0;
 }
 
 bool Surface::openHeadless() {
@@ -71,13 +76,18 @@ bool Surface::openHeadless() {
 // A GL 3.3 context of w x h: the window's, or a headless one. A context can fail late: the
 // library loads but gives no context, or one too old for GL 3.3. Each failure falls back one
 // step (window -> headless; OSMesa -> EGL when no backend was asked for), with one notice
-// saying why; the last one is an error. Every failure has been told when this returns
+// saying why; the last one is an error. A window named explicitly does not fall back. Every failure has been told when this returns
 // nullptr (`err` is then empty).
 Platform* Surface::openContext(int w, int h, std::string& err) {
   err.clear();
   if (!platform_ && !openHeadless()) return nullptr;
   auto tryOpen = [&]() { return platform_->open(w, h, name_, err) && loadGl(*platform_, err); };
   if (tryOpen()) return platform_.get();
+  if (platform_->isWindow() && !askedBy_.empty()) {
+    notice(name_ + ": " + askedBy_ + ": " + err + "; not falling back to another backend");
+    err.clear();
+    return nullptr;
+  }
   if (platform_->isWindow()) {
     notice(name_ + ": " + err + "; running headless");
     headless_ = true;

@@ -10,7 +10,8 @@
 //              (software_gl.h: llvmpipe, softpipe, swrast, SwiftShader, the Microsoft Basic
 //              Render Driver of WSL), which draws these scenes slower than the CPU renderer.
 // Every fallback (no display, a backend or context that fails) prints one notice naming what
-// is used instead.
+// is used instead. A backend named explicitly is honoured or the run fails (exit 1, one
+// message naming the flag or variable): it never falls back to another.
 #pragma once
 #include <memory>
 #include <string>
@@ -26,9 +27,10 @@ class Surface {
  public:
   Surface(const Options& options, std::string sketchName);
   ~Surface();
-  // Before setup(): a usage conflict is false with `error` (exit 2); a window that cannot
-  // be made falls back to headless with a notice.
-  bool start(std::string& error);
+  // Before setup(): 0, or the exit code: 2 for a usage conflict (`error` says which), 1 when
+  // a backend named explicitly cannot be used (told already). A window that cannot be made
+  // falls back to headless with a notice, unless it was named.
+  int start(std::string& error);
   bool headless() const { return headless_; }
   // The window (input, title), or the headless GL platform once opened; null otherwise.
   Platform* platform() const { return platform_.get(); }
@@ -50,6 +52,7 @@ class Surface {
   std::unique_ptr<Platform> platform_;
   bool headless_ = false;
   std::string headlessKind_;  // "osmesa", "egl", or "" (the default order)
+  std::string askedBy_;       // "--backend X" or "P3D_BACKEND=X": honoured or the run fails
   bool cpu_ = false;          // the CPU renderer draws
   std::unique_ptr<Presenter> presenter_;
 };

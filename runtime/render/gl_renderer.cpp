@@ -11,6 +11,7 @@
 #include <glad/gl.h>
 
 #include <cstring>
+#include <new>
 #include <unordered_map>
 
 #include "../core/message.h"
@@ -192,18 +193,29 @@ class GLRenderer final : public Renderer {
     text_.draw(batch);
   }
 
+  // A picture too large for memory is false (contract C7: read-backs return false, never throw).
   bool readPixels(Image& out) override {
-    out.width = w_;
-    out.height = h_;
-    out.rgba.resize(size_t(w_) * h_ * 4);
-    return readResolved(GL_RGBA, GL_UNSIGNED_BYTE, 4, out.rgba.data());
+    try {
+      out.width = w_;
+      out.height = h_;
+      out.rgba.resize(size_t(w_) * h_ * 4);
+      return readResolved(GL_RGBA, GL_UNSIGNED_BYTE, 4, out.rgba.data());
+    } catch (const std::bad_alloc&) {
+      out = Image();
+      return false;
+    }
   }
 
   bool readPixelsFloat(FloatImage& out) override {
-    out.width = w_;
-    out.height = h_;
-    out.rgb.resize(size_t(w_) * h_ * 3);
-    return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
+    try {
+      out.width = w_;
+      out.height = h_;
+      out.rgb.resize(size_t(w_) * h_ * 3);
+      return readResolved(GL_RGB, GL_FLOAT, 3 * sizeof(float), reinterpret_cast<uint8_t*>(out.rgb.data()));
+    } catch (const std::bad_alloc&) {
+      out = FloatImage();
+      return false;
+    }
   }
 
   // The frame finished, so that a frame's time is its real cost (llvmpipe renders at flush).
