@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 
+#include "input_file.h"
 #include "message.h"
 
 namespace p3d {
@@ -244,13 +244,21 @@ void setFontFile(const std::string& path) {
 }
 
 std::string findDefaultFontPath() {
-  if (gFontNamed) {
-    std::error_code ec;
-    return std::filesystem::exists(gFontFile, ec) ? gFontFile : std::string();
+  std::string why;
+  return findDefaultFontPath(why);
+}
+
+// Every candidate must be a readable regular file (input_file.h): a name too long, a link
+// loop or a FIFO is "no font" with its reason, never an exception or a read that blocks.
+std::string findDefaultFontPath(std::string& why) {
+  if (gFontNamed) {  // P3D_FONT
+    if (isReadableRegularFile(gFontFile, why)) return gFontFile;
+    why = "P3D_FONT names " + gFontFile + ": " + why;
+    return "";
   }
   const char* kDebian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  std::error_code ec;
-  if (std::filesystem::exists(kDebian, ec)) return kDebian;
+  if (isReadableRegularFile(kDebian, why)) return kDebian;
+  why.clear();
   // fontconfig's command line, when it is there (no library dependency for one lookup).
   for (const char* pattern : {"DejaVu Sans", "sans-serif"}) {
     std::string cmd = std::string("fc-match -f '%{file}' '") + pattern + "' 2>/dev/null";
@@ -260,7 +268,8 @@ std::string findDefaultFontPath() {
     size_t n = std::fread(buf, 1, sizeof buf - 1, p);
     pclose(p);
     std::string path(buf, n);
-    if (!path.empty() && std::filesystem::exists(path, ec)) return path;
+    std::string ignored;
+    if (!path.empty() && isReadableRegularFile(path, ignored)) return path;
   }
   return "";
 }
@@ -270,9 +279,12 @@ Font* defaultFont() {
   static bool tried = false;
   if (!tried) {
     tried = true;
-    std::string path = findDefaultFontPath(), error;
+    std::string why, error;
+    std::string path = findDefaultFontPath(why);
     auto f = std::make_unique<Font>();
-    if (path.empty()) {
+    if (path.empty() && !why.empty()) {
+      warnOnce("text:font", "text(): no font found: " + why + "; text is not drawn");
+    } else if (path.empty()) {
       warnOnce("text:font", "text(): no font found (install fonts-dejavu-core, or set P3D_FONT to a .ttf file); text is not drawn");
     } else if (!f->open(path, error)) {
       warnOnce("text:font", "text(): " + error + "; text is not drawn");
