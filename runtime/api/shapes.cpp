@@ -55,7 +55,9 @@ void submit(const p3d::Mesh& mesh, const glm::mat4& objectToEye, const glm::mat3
   dc.material = m;
   dc.lights = c.state.lights;
   dc.cullBackFaces = m.hasFill && m.fill.a >= 1 && backFacesHidden(objectToEye, boundRadius, isBox);
-  c.gfx().draw(dc);
+  dc.depthTest = c.state.depthTest;
+  dc.depthWrite = c.state.depthMask;
+  c.draw(dc);
 }
 
 }  // namespace

@@ -11,15 +11,18 @@
 
 // The sketch-facing input globals (processing.h).
 int mouseX = 0, mouseY = 0, pmouseX = 0, pmouseY = 0, mouseButton = 0;
-bool mouseIsPressed = false;
+bool mousePressed = false;
+bool& mouseIsPressed = mousePressed;
 int key = 0, keyCode = 0;
-bool keyIsPressed = false;
+bool keyPressed = false;
+bool& keyIsPressed = keyPressed;
 
 namespace p3d {
 
 namespace {
 struct InputMemory {
   int emouseX = 0, emouseY = 0;  // position of the last MOVE/DRAG event (pmouse in handlers)
+  bool draggedSincePress = false;  // no mouseClicked() after a drag
   int dmouseX = 0, dmouseY = 0;  // what the last draw() saw
   bool firstMouse = true;
   std::vector<std::pair<int, int>> held;  // (keyCode, key) pairs currently down
@@ -107,9 +110,18 @@ void deliver(const InputEvent& e) {
         mem.dmouseY = mouseY;
         mem.firstMouse = false;
       }
-      if (e.type == EventType::MousePress) call(cb.mousePressed, "mousePressed");
-      else if (e.type == EventType::MouseRelease) call(cb.mouseReleased, "mouseReleased");
-      else call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved, mouseIsPressed ? "mouseDragged" : "mouseMoved");
+      if (e.type == EventType::MousePress) {
+        mem.draggedSincePress = false;
+        call(cb.mousePressed, "mousePressed");
+      } else if (e.type == EventType::MouseRelease) {
+        call(cb.mouseReleased, "mouseReleased");
+        // A press and release with no drag between them is also a click (after mouseReleased,
+        // as in Processing). mouseClicked() is declared weak in processing.h: null if absent.
+        if (!mem.draggedSincePress) call(static_cast<Callback>(mouseClicked), "mouseClicked");
+      } else {
+        if (mouseIsPressed) mem.draggedSincePress = true;
+        call(mouseIsPressed ? cb.mouseDragged : cb.mouseMoved, mouseIsPressed ? "mouseDragged" : "mouseMoved");
+      }
       if (motion) {
         mem.emouseX = mouseX;
         mem.emouseY = mouseY;
@@ -142,6 +154,11 @@ void deliver(const InputEvent& e) {
       call(cb.keyReleased, "keyReleased");
       break;
     }
+    case EventType::MouseWheel:
+      // mouseWheel(MouseEvent) is declared weak in processing.h: null if the sketch has none.
+      gHandler = "mouseWheel";
+      if (mouseWheel) mouseWheel(MouseEvent(e.wheel, mouseX, mouseY, mouseButton));
+      break;
     case EventType::Save:
       break;
   }

@@ -8,11 +8,13 @@
 
 // The sketch's callbacks are optional (weak) except draw(); the linker fills in null for any
 // the sketch leaves out. Declared before processing.h so the weak attribute sticks.
+// (processing.h renames the callbacks keyPressed() and mousePressed() to p3d_keyPressed() and
+// p3d_mousePressed(), so that keyPressed and mousePressed can also be variables.)
 __attribute__((weak)) void setup();
-__attribute__((weak)) void keyPressed();
+__attribute__((weak)) void p3d_keyPressed();
 __attribute__((weak)) void keyReleased();
 __attribute__((weak)) void keyTyped();
-__attribute__((weak)) void mousePressed();
+__attribute__((weak)) void p3d_mousePressed();
 __attribute__((weak)) void mouseReleased();
 __attribute__((weak)) void mouseMoved();
 __attribute__((weak)) void mouseDragged();
@@ -105,8 +107,8 @@ int runSketch(int argc, char** argv, const std::string& name) {
 
   Context& c = ctx();
   c.sketchName = name;
-  c.callbacks = {setup, draw, keyPressed, keyReleased, keyTyped,
-                 mousePressed, mouseReleased, mouseMoved, mouseDragged};
+  c.callbacks = {setup, draw, p3d_keyPressed, keyReleased, keyTyped,
+                 p3d_mousePressed, mouseReleased, mouseMoved, mouseDragged};
   c.openSurface = [&](int w, int h, int samples) -> std::unique_ptr<Renderer> {
     auto r = surface.open(w, h, opt.samples > 0 ? opt.samples : samples);  // --samples beats smooth()
     headless = surface.headless();  // a window that failed fell back
