@@ -14,9 +14,7 @@ namespace p3d {
 
 namespace {
 
-// The CPU renderer (runtime/render/cpu, contract C2).
-constexpr bool kHaveCpuRenderer = true;
-
+// The CPU renderer (runtime/render/cpu, contract C2), with the options it takes.
 std::unique_ptr<Renderer> createCpu(int w, int h, int samples, const Options& o, std::string& error) {
   CpuRendererOptions cpu;
   cpu.floatTargets = o.floatTargets;
@@ -42,10 +40,6 @@ int Surface::start(std::string& error) {
     error = "--renderer cpu draws without GL: --backend " + backend + " (headless GL) has nothing to do";
     return 2;
   }
-  if (options_.renderer == "cpu" && !kHaveCpuRenderer) {
-    error = "--renderer cpu: the CPU renderer is not in this build";
-    return 2;
-  }
   if (!backend.empty()) askedBy_ = (options_.backendFromEnvironment ? "P3D_BACKEND=" : "--backend ") + backend;
   headless_ = options_.headless || glBackend;
   // An explicit --renderer cpu beats a P3D_BACKEND naming headless GL.
@@ -63,7 +57,7 @@ int Surface::start(std::string& error) {
     }
   }
   // Headless: the CPU renderer unless GL is asked for (by --renderer gl or by a GL backend).
-  if (headless_) cpu_ = kHaveCpuRenderer && options_.renderer != "gl" && headlessKind_.empty();
+  if (headless_) cpu_ = options_.renderer != "gl" && headlessKind_.empty();
   return 0;
 }
 
@@ -122,8 +116,7 @@ std::unique_ptr<Renderer> Surface::open(int w, int h, int samples) {
     // The window's GL decides: a software rasteriser draws these scenes slower than the CPU
     // renderer, which then draws and GL only shows its picture.
     const char* gl = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    cpu_ = kHaveCpuRenderer && options_.renderer != "gl" &&
-           (options_.renderer == "cpu" || isSoftwareGl(gl ? gl : ""));
+    cpu_ = options_.renderer == "cpu" || (options_.renderer != "gl" && isSoftwareGl(gl ? gl : ""));
     presenter_ = std::make_unique<Presenter>();
     if (cpu_) {
       auto r = createCpu(w, h, samples, options_, err);

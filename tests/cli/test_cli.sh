@@ -120,6 +120,16 @@ err=$("$bin/emissive" --renderer vulkan 2>&1 >/dev/null); rc=$?
 check "bad --renderer exits 2 naming the flag" '[ $rc -eq 2 ] && grep -q -- "--renderer must be cpu or gl" <<<"$err"'
 out=$("$bin/emissive" --headless --renderer gl --frames 1 --counters --out rgl.png 2>/dev/null)
 check "--counters says which renderer ran" 'grep -q "renderer=gl backend=\"headless (OSMesa)\"" <<<"$out"'
+out=$("$bin/emissive" --headless --frames 1 --counters --out rcpu.png 2>/dev/null)
+check "headless by default: the CPU renderer, no GL context" 'grep -q "renderer=cpu backend=\"headless (no GL)\"" <<<"$out"'
+# Issue 17: a headless CPU run never loads a GL library. The dynamic loader names every
+# library it maps (LD_DEBUG=files: "file=libGL.so.1 ..."), dlopen()ed ones included; the same
+# run with --renderer gl must name some (so this check can fail).
+gl_libs='file=[^ ]*lib(GL|GLX|EGL|OSMesa|gallium|GLdispatch|glapi)[-._a-zA-Z0-9]*so'
+libs_cpu=$(LD_DEBUG=files "$bin/emissive" --headless --frames 2 --out ld-cpu.png 2>&1 >/dev/null | grep -Eo "$gl_libs" | sort -u)
+libs_gl=$(LD_DEBUG=files "$bin/emissive" --headless --renderer gl --frames 2 --out ld-gl.png 2>&1 >/dev/null | grep -Eo "$gl_libs" | sort -u)
+check "a headless CPU run loads no GL library (LD_DEBUG=files)" '[ -s ld-cpu.png ] && [ -z "$libs_cpu" ]'
+check "... while --renderer gl loads one (the check can see them)" '[ -s ld-gl.png ] && [ -n "$libs_gl" ]'
 err=$(P3D_OSMESA_LIBRARY=/no "$bin/emissive" --backend osmesa --frames 1 2>&1 >/dev/null); rc=$?
 check "--backend osmesa without the library: exit 1 naming it" '[ $rc -eq 1 ] && grep -q "OSMesa backend is not available" <<<"$err"'
 err=$("$bin/emissive" --backend vulkan 2>&1 >/dev/null); rc=$?

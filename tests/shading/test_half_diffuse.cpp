@@ -85,8 +85,8 @@ TEST_P(HalfDiffuse, PicturesChangeAsTheEditedLightingPredicts) {
   }
 }
 
-// "" is the default (headless: the CPU renderer once it is built in; GL before).
-INSTANTIATE_TEST_SUITE_P(Renderers, HalfDiffuse, ::testing::Values("", "gl"),
+// "" is the default (headless: the CPU renderer), then each renderer by name.
+INSTANTIATE_TEST_SUITE_P(Renderers, HalfDiffuse, ::testing::Values("", "cpu", "gl"),
                          [](const auto& info) { return std::string(*info.param ? info.param : "default"); });
 
 }  // namespace

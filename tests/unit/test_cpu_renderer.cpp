@@ -44,7 +44,7 @@ class Scene {
   void clear(glm::vec4 c) { r_->clear(c); }
   // One draw of unlit triangles, each in its own colour (one mesh per triangle: a draw's fill
   // is one colour), both sides drawn.
-  void draw(const std::vector<Tri>& tris) {
+  void draw(const std::vector<Tri>& tris, bool depthTest = true, bool depthWrite = true) {
     for (const Tri& t : tris) {
       auto m = std::make_unique<Mesh>();
       for (const glm::vec3& p : {t.a, t.b, t.c}) m->positions.insert(m->positions.end(), {p.x, p.y, p.z});
@@ -55,6 +55,7 @@ class Scene {
       dc.projection = glm::ortho(0.0f, float(w_), 0.0f, float(h_), -1.0f, 1.0f);
       dc.material.fill = t.colour;
       dc.material.hasStroke = false;
+      dc.depthTest = depthTest, dc.depthWrite = depthWrite;
       r_->draw(dc);
       meshes_.push_back(std::move(m));
     }
@@ -70,6 +71,7 @@ class Scene {
     return img;
   }
   int samples() const { return r_->samples(); }
+  bool write(const p3d::Image& img) { return r_->writePixels(img); }
 
  private:
   int w_, h_;
@@ -157,6 +159,89 @@ TEST(CpuRaster, DepthTestLessOrEqualKeepsTies) {
         EXPECT_EQ(int(p[1]), 255) << samples << "x, pixel " << x << "," << y;
         EXPECT_EQ(int(p[2]), 0);
       }
+  }
+}
+
+// hint(DISABLE_DEPTH_TEST) and hint(DISABLE_DEPTH_MASK) as DrawCall flags (contract C4),
+// GL's rules: without the test a draw shows wherever it covers and writes no depth; without
+// the mask it is tested but writes no depth. The small triangle's edges cross 8x8 blocks, so
+// both the whole-block and the per-sample paths are taken. Window depth is (1 - z) / 2.
+TEST(CpuRaster, DepthHintsPerDraw) {
+  const std::vector<Tri> small = {{{10, 10, -0.5f}, {50, 10, -0.5f}, {10, 50, -0.5f}, kBlue}};
+  auto full = [](float z, glm::vec4 c) { return std::vector<Tri>{{{-64, -64, z}, {192, -64, z}, {-64, 192, z}, c}}; };
+  auto inSmall = [](int x, int y) { return x >= 10 && y >= 10 && x + y + 1 < 60; };  // centres inside
+  auto onSmallEdge = [](int x, int y) { return x + y + 1 == 60 || x + y == 60; };      // left to the rule
+  for (int samples : {1, 4}) {
+    {  // red at depth 0.5; blue behind it (0.75) untested: blue shows; then green at 0.625,
+       // tested against red's 0.5 (blue wrote nothing): hidden everywhere
+      Scene s(64, 64, samples);
+      s.draw(full(0, kRed));
+      s.draw(small, false, true);
+      s.draw(full(-0.25f, kGreen));
+      const p3d::Image img = s.image();
+      for (int y = 0; y < 64; y++)
+        for (int x = 0; x < 64; x++) {
+          if (onSmallEdge(x, y)) continue;
+          const uint8_t* p = at(img, x, y);
+          const bool blue = inSmall(x, y);
+          EXPECT_EQ(int(p[2]), blue ? 255 : 0) << samples << "x, no depth test, pixel " << x << "," << y;
+          EXPECT_EQ(int(p[0]), blue ? 0 : 255) << samples << "x, pixel " << x << "," << y;
+          EXPECT_EQ(int(p[1]), 0) << samples << "x, green drawn (the untested draw wrote depth?) at " << x << "," << y;
+        }
+    }
+    {  // red at 0.5 tested, not written; blue (0.75) then passes against the clear everywhere;
+       // the small green triangle at 0.875 is behind blue's written depth: hidden
+      Scene s(64, 64, samples);
+      s.draw(full(0, kRed), true, false);
+      s.draw(full(-0.5f, kBlue));
+      std::vector<Tri> green = small;
+      for (Tri& t : green) t.a.z = t.b.z = t.c.z = -0.75f, t.colour = kGreen;
+      s.draw(green);
+      const p3d::Image img = s.image();
+      for (int y = 0; y < 64; y++)
+        for (int x = 0; x < 64; x++) {
+          const uint8_t* p = at(img, x, y);
+          EXPECT_EQ(int(p[2]), 255) << samples << "x, depth mask, pixel " << x << "," << y;
+          EXPECT_EQ(int(p[0]) + int(p[1]), 0) << samples << "x, pixel " << x << "," << y;
+        }
+    }
+  }
+}
+
+// updatePixels() (contract C4): the picture replaced, each pixel into all of its samples (so
+// the resolve gives it back exactly), no blending; depth untouched: a draw behind the earlier
+// red one stays hidden, one in front shows.
+TEST(CpuRaster, WritePixelsReplacesThePictureNotTheDepth) {
+  for (int samples : {1, 2, 4}) {
+    for (bool floats : {false, true}) {
+      Scene s(64, 64, samples, floats);
+      s.draw({{{-64, -64, 0}, {192, -64, 0}, {-64, 192, 0}, kRed}});
+      p3d::Image pic;
+      pic.width = pic.height = 64;
+      pic.rgba.resize(64 * 64 * 4);
+      for (int i = 0; i < 64 * 64; i++) {  // top row first, as Image is
+        const int x = i % 64, y = i / 64;
+        const uint8_t px[4] = {uint8_t(4 * x), uint8_t(4 * y), uint8_t((x * y) & 255), 255};
+        std::copy(px, px + 4, &pic.rgba[size_t(i) * 4]);
+      }
+      ASSERT_TRUE(s.write(pic));
+      s.draw({{{-64, -64, -0.5f}, {192, -64, -0.5f}, {-64, 192, -0.5f}, kBlue}});  // behind red's depth
+      s.draw({{{0, 0, 0.5f}, {8, 0, 0.5f}, {0, 8, 0.5f}, kWhite}});                  // in front, window corner
+      const p3d::Image img = s.image();
+      for (int y = 0; y < 64; y++)
+        for (int x = 0; x < 64; x++) {
+          const uint8_t* p = at(img, x, y);
+          const uint8_t* q = &pic.rgba[(size_t(63 - y) * 64 + size_t(x)) * 4];
+          const bool white = x + y + 1 < 8;  // the corner triangle's centres (y up)
+          if (x + y + 1 == 8) continue;      // on its edge: the fill rule decides
+          for (int ch = 0; ch < 3; ch++)
+            EXPECT_EQ(int(p[ch]), white ? 255 : int(q[ch])) << samples << "x float " << floats << ", pixel " << x << ","
+                                                           << y << " channel " << ch;
+        }
+      p3d::Image wrong;
+      wrong.width = 3, wrong.height = 3, wrong.rgba.resize(36);
+      EXPECT_FALSE(s.write(wrong));  // another size: refused, nothing changed
+    }
   }
 }
 

@@ -1,66 +1,14 @@
 // batch.cpp - see batch.h.
 #include "batch.h"
 
+#include "../../core/depth_sort.h"  // sameUniforms, appendEyeSpace: the GL batch's own rules
 #include "../../shading/shade.h"
 
 namespace p3d::cpu {
 
 namespace {
 
-bool sameLight(const Light& a, const Light& b) {
-  return a.kind == b.kind && a.position == b.position && a.normal == b.normal && a.ambient == b.ambient &&
-         a.diffuse == b.diffuse && a.specular == b.specular && a.falloff == b.falloff && a.spotCos == b.spotCos &&
-         a.spotExp == b.spotExp;
-}
-
-// What a batch shares: everything but the per-vertex fill and ambient.
-bool sameUniforms(const DrawCall& a, const DrawCall& b) {
-  const Material &m = a.material, &n = b.material;
-  if (m.specular != n.specular || m.emissive != n.emissive || m.shininess != n.shininess ||
-      m.roughness != n.roughness || m.iorN != n.iorN || m.iorK != n.iorK || m.specularModel != n.specularModel ||
-      m.shadingMethod != n.shadingMethod)
-    return false;
-  if (a.projection != b.projection || a.lights.enabled != b.lights.enabled ||
-      a.lights.count != b.lights.count)
-    return false;
-  for (int i = 0; i < a.lights.count; i++)
-    if (!sameLight(a.lights.light[size_t(i)], b.lights.light[size_t(i)])) return false;
-  return a.immediate->roundPoints == b.immediate->roundPoints;
-}
-
 bool affine(const glm::mat4& m) { return m[0][3] == 0 && m[1][3] == 0 && m[2][3] == 0 && m[3][3] == 1; }
-
-// Appends g moved to eye space by (mv, nm) to the batch b (glm's products, as the GL path's
-// batch computes them: the same eye-space positions, so the same window positions).
-void appendEyeSpace(ImmediateGeometry& b, const ImmediateGeometry& g, bool withFill, const glm::mat4& mv,
-                    const glm::mat3& nm) {
-  auto point = [&](std::vector<float>& out, const std::vector<float>& in) {
-    for (size_t i = 0; i + 2 < in.size(); i += 3) {
-      glm::vec3 p(mv * glm::vec4(in[i], in[i + 1], in[i + 2], 1.0f));
-      out.insert(out.end(), {p.x, p.y, p.z});
-    }
-  };
-  if (withFill) {
-    const Mesh& f = g.fill;
-    const uint32_t base = uint32_t(b.fill.positions.size() / 3);
-    point(b.fill.positions, f.positions);
-    for (size_t i = 0; i + 2 < f.normals.size(); i += 3) {
-      glm::vec3 n = nm * glm::vec3(f.normals[i], f.normals[i + 1], f.normals[i + 2]);
-      b.fill.normals.insert(b.fill.normals.end(), {n.x, n.y, n.z});
-    }
-    point(b.fill.centroids, f.centroids);
-    for (uint32_t t : f.triangles) b.fill.triangles.push_back(base + t);
-    b.colors.insert(b.colors.end(), g.colors.begin(), g.colors.end());
-    b.ambients.insert(b.ambients.end(), g.ambients.begin(), g.ambients.end());
-  }
-  point(b.linePositions, g.linePositions);
-  b.lineColors.insert(b.lineColors.end(), g.lineColors.begin(), g.lineColors.end());
-  b.lineWeights.insert(b.lineWeights.end(), g.lineWeights.begin(), g.lineWeights.end());
-  point(b.pointPositions, g.pointPositions);
-  b.pointColors.insert(b.pointColors.end(), g.pointColors.begin(), g.pointColors.end());
-  b.pointWeights.insert(b.pointWeights.end(), g.pointWeights.begin(), g.pointWeights.end());
-  b.roundPoints = g.roundPoints;
-}
 
 constexpr size_t kMaxBatchVertices = 1 << 18;  // beyond, draw and start again
 

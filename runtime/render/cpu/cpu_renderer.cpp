@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <new>
 
 #include "../../core/message.h"
 #include "batch.h"
@@ -43,8 +44,11 @@ class CpuRenderer final : public Renderer {
       samples = 1;
     }
     if (!cpu::allocateTargets(targets_, w, h, cpu::standardPattern(samples), o.floatTargets)) {
-      error = call + ": could not allocate a " + std::to_string(w) + "x" + std::to_string(h) +
-              " framebuffer (out of memory)";
+      // Contract C7: a message, not a bad_alloc (the budget above keeps this to sizes whose
+      // single-sampled buffers alone do not fit).
+      const double need = double(w) * h * ((colourBytes + 4.0) * samples + colourBytes) / (1 << 20);
+      error = call + ": cannot allocate " + std::to_string(long(need)) + " MB for the " + std::to_string(w) + "x" +
+              std::to_string(h) + " frame";
       return false;
     }
     frame_.bins.assign(size_t(targets_.tiles()), {});
@@ -99,10 +103,16 @@ class CpuRenderer final : public Renderer {
     bounded();
   }
 
+  // Contract C7: a picture too large for memory is false, never a throw.
   bool readPixels(Image& out) override {
     flush();
-    out.width = w_, out.height = h_;
-    out.rgba.resize(size_t(w_) * size_t(h_) * 4);
+    try {
+      out.width = w_, out.height = h_;
+      out.rgba.resize(size_t(w_) * size_t(h_) * 4);
+    } catch (const std::bad_alloc&) {
+      out = Image();
+      return false;
+    }
     for (int y = 0; y < h_; y++)  // picture rows are GL's (bottom first); images are top-down
       std::memcpy(&out.rgba[size_t(y) * size_t(w_) * 4], &targets_.picture8[size_t(h_ - 1 - y) * size_t(w_)],
                   size_t(w_) * 4);
@@ -111,8 +121,13 @@ class CpuRenderer final : public Renderer {
 
   bool readPixelsFloat(FloatImage& out) override {
     flush();
-    out.width = w_, out.height = h_;
-    out.rgb.resize(size_t(w_) * size_t(h_) * 3);
+    try {
+      out.width = w_, out.height = h_;
+      out.rgb.resize(size_t(w_) * size_t(h_) * 3);
+    } catch (const std::bad_alloc&) {
+      out = FloatImage();
+      return false;
+    }
     for (int y = 0; y < h_; y++)
       for (int x = 0; x < w_; x++) {
         const size_t src = size_t(h_ - 1 - y) * size_t(w_) + size_t(x), dst = size_t(y) * size_t(w_) + size_t(x);
@@ -120,6 +135,15 @@ class CpuRenderer final : public Renderer {
           out.rgb[dst * 3 + size_t(ch)] = targets_.floats ? targets_.pictureF[src * 4 + size_t(ch)]
                                                           : float((targets_.picture8[src] >> (8 * ch)) & 255) / 255.0f;
       }
+    return true;
+  }
+
+  // updatePixels() / set() (contract C4): the picture so far replaced, each pixel into all of
+  // its samples, no blending; depth untouched, so later draws are tested against it as before.
+  bool writePixels(const Image& img) override {
+    if (img.width != w_ || img.height != h_ || img.rgba.size() != size_t(w_) * size_t(h_) * 4) return false;
+    flush();  // the draws before it are under it
+    cpu::writePicture(targets_, img.rgba.data());
     return true;
   }
 

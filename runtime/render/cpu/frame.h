@@ -7,6 +7,7 @@
 // loadPixels(), save()); then every tile draws its own list, in draw order, with its colour and
 // depth samples in cache, and resolves them into the picture.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -97,6 +98,13 @@ struct Frame {
     for (auto& b : bins) b.clear();
   }
 };
+
+// A colour channel as a colour buffer stores it: clamped to [0, 1], NaN as 0; packed as RGBA8.
+inline float unit(float c) { return std::min(1.0f, std::max(0.0f, c)); }
+inline uint32_t pack8(glm::vec4 c) {
+  auto q = [](float v) { return uint32_t(unit(v) * 255.0f + 0.5f); };
+  return q(c.r) | q(c.g) << 8 | q(c.b) << 16 | q(c.a) << 24;
+}
 
 // The multisampled colour and depth buffers, tile by tile, and the resolved picture.
 // In a tile, sample s of pixel (x, y) is at plane s, index y * kTile + x (tile coordinates,

@@ -215,6 +215,7 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
   st.twoSided = lit && !phong && !dc.cullBackFaces;
   st.blend = g ? translucent(g->colors) : !(m.fill.a >= 1.0f);
   st.orthographic = dc.projection[2][3] == 0.0f;  // w does not depend on z: parallel
+  st.depthTest = dc.depthTest, st.depthWrite = dc.depthWrite;  // hint(DISABLE_DEPTH_TEST) etc. (C4)
   st.material = shading::materialParams(m);
   st.lightCount = shading::lightParams(dc.lights, m, st.lights);  // those that add something (C1)
   const uint32_t state = uint32_t(f.states.size());
@@ -386,11 +387,13 @@ vec4 displacedClip(const DrawCall& dc, const float* p, vec3 d) {
   return transform(dc.projection, vec4(e.x * d.x, e.y * d.y, e.z * d.z, 1.0f));
 }
 
-DrawState unlitState(bool blend) {
+// hint(DISABLE_DEPTH_TEST) / hint(DISABLE_DEPTH_MASK) (contract C4): the draw's own flags.
+DrawState unlitState(const DrawCall& dc, bool blend) {
   DrawState st;
   st.shading = Shading::Interpolated;
   st.attributes = 4;
   st.blend = blend;
+  st.depthTest = dc.depthTest, st.depthWrite = dc.depthWrite;
   return st;
 }
 
@@ -399,7 +402,7 @@ DrawState unlitState(bool blend) {
 void Geometry::strokes(const DrawCall& dc, Frame& f) {
   const ImmediateGeometry& g = *dc.immediate;
   const uint32_t state = uint32_t(f.states.size());
-  f.states.push_back(unlitState(translucent(g.lineColors)));
+  f.states.push_back(unlitState(dc, translucent(g.lineColors)));
   const size_t first = f.triangles.size();
   const vec3 d = displacement(dc);
   const vec2 halfVp(halfW_, halfH_);
@@ -437,7 +440,7 @@ void Geometry::strokes(const DrawCall& dc, Frame& f) {
 
 void Geometry::points(const DrawCall& dc, Frame& f) {
   const ImmediateGeometry& g = *dc.immediate;
-  DrawState st = unlitState(translucent(g.pointColors));
+  DrawState st = unlitState(dc, translucent(g.pointColors));
   st.roundPoints = g.roundPoints;
   st.attributes = g.roundPoints ? 6 : 4;
   const uint32_t state = uint32_t(f.states.size());
@@ -609,7 +612,7 @@ void Geometry::lineQuad(Frame& f, vec4 a, vec4 b, uint32_t state, uint32_t colou
 void Geometry::meshLines(const DrawCall& dc, Frame& f) {
   const Mesh& mesh = *dc.strokeMesh;
   const uint32_t state = uint32_t(f.states.size());
-  f.states.push_back(unlitState(!(dc.material.stroke.a >= 1.0f)));
+  f.states.push_back(unlitState(dc, !(dc.material.stroke.a >= 1.0f)));
   const uint32_t colour = uint32_t(f.attributes.size());  // one colour for every corner
   for (int c = 0; c < 4; c++) f.attributes.push_back(dc.material.stroke[c]);
   const size_t first = f.triangles.size();

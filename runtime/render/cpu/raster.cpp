@@ -6,72 +6,22 @@
 // on an edge. Colour is evaluated once per pixel, at its centre, for every sample the triangle
 // covers there (multisampling without sample shading, as GL does); depth per sample.
 //
-// The chapter's smooth shading walks a scanline: along each edge the intensity is interpolated
-// to I_L and I_R, then across the span I_P = I_L + (I_R - I_L) t (linear in screen space). A GPU
-// computes the same thing per pixel in one step, as barycentric weights of the triangle's three
-// vertex values: the weights are planes in screen space (linear in x and y, so the scanline's
-// two lerps and the plane agree exactly for a screen-space interpolation). GL interpolates
-// perspective-correctly instead: it interpolates value/w and 1/w with those planes and divides,
-// which is what the eye sees of a value linear over the triangle in 3D. interpolateColour() does
-// that. (Under ortho() w = 1 and it is the chapter's I_P exactly.)
-#include "raster.h"
+// How a pixel gets its colour (the chapter's I_L, I_R, I_P and GL's perspective-correct
+// barycentrics): pixel_colour.h. The buffers, the resolve and updatePixels(): targets.cpp.
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <new>
 
+#include "pixel_colour.h"
 #include "simd.h"
 
 namespace p3d::cpu {
 
-SamplePattern standardPattern(int samples) {
-  // D3D's standard patterns in 1/16 pixel from the centre, as GL drivers report them
-  // (llvmpipe's 4x is this 4x; its glGetMultisamplefv gives these numbers in window coordinates).
-  static const int p2[][2] = {{4, 4}, {-4, -4}};
-  static const int p4[][2] = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
-  static const int p8[][2] = {{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}};
-  SamplePattern p;
-  p.count = samples == 8 ? 8 : samples == 4 ? 4 : samples == 2 ? 2 : 1;
-  const int(*table)[2] = p.count == 8 ? p8 : p.count == 4 ? p4 : p2;
-  for (int s = 0; s < p.count; s++) {
-    p.x[s] = p.count == 1 ? 128 : 128 + table[s][0] * 16;
-    p.y[s] = p.count == 1 ? 128 : 128 + table[s][1] * 16;
-  }
-  return p;
-}
-
-bool allocateTargets(Targets& t, int width, int height, const SamplePattern& pattern, bool floats) {
-  try {
-    t.width = width, t.height = height, t.pattern = pattern, t.floats = floats;
-    t.tilesX = (width + kTile - 1) / kTile, t.tilesY = (height + kTile - 1) / kTile;
-    const size_t planes = size_t(t.tiles()) * size_t(pattern.count);
-    t.colour8.assign(floats ? 0 : planes * t.planeSize(), 0u);
-    t.colourF.assign(floats ? planes * 4 * t.planeSize() : 0, 0.0f);
-    t.depth.assign(planes * t.planeSize(), 1.0f);
-    t.blockState.assign(size_t(t.tiles()) * kBlocksPerTile, 0);
-    t.blockZmax.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
-    t.blockZmin.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
-    t.clearColour.assign(size_t(t.tiles()), glm::vec4(0));
-    t.dirty.assign(size_t(t.tiles()), 0);
-    t.picture8.assign(size_t(width) * size_t(height), 0u);
-    t.pictureF.assign(floats ? size_t(width) * size_t(height) * 4 : 0, 0.0f);
-    return true;
-  } catch (const std::bad_alloc&) {
-    t = Targets{};
-    return false;
-  }
-}
-
 namespace {
 
 constexpr uint32_t kNone = ~0u;  // a sample no deferred triangle shows in
-
-float unit(float c) { return std::min(1.0f, std::max(0.0f, c)); }  // NaN -> 0, as a colour buffer stores it
-uint32_t pack8(glm::vec4 c) {
-  auto q = [](float v) { return uint32_t(unit(v) * 255.0f + 0.5f); };
-  return q(c.r) | q(c.g) << 8 | q(c.b) << 16 | q(c.a) << 24;
-}
 
 // One edge of a clockwise triangle as an integer function of pixel (px, py) and sample s:
 //   E(px, py, s) = C + A px + B py + off[s],   inside (or on an edge GL's fill rule keeps): E >= 0.
@@ -354,7 +304,8 @@ class TileRaster {
     else if (inside && !testEach) all = writeDepth ? walkRows<true, true, false, true>(cs, ss, id, w, true)
                                                    : walkRows<true, true, false, false>(cs, ss, id, w, false);
     else if (inside) all = walkRows<true, true, true, true>(cs, ss, id, w, writeDepth);
-    else all = walkRows<true, false, true, true>(cs, ss, id, w, writeDepth);
+    else if (testEach) all = walkRows<true, false, true, true>(cs, ss, id, w, writeDepth);
+    else all = walkRows<true, false, false, true>(cs, ss, id, w, writeDepth);  // no depth test (C4)
     // The block's depth bounds: what was written lies within the triangle's. Where every
     // sample of the block now holds this triangle's depth, its bound is the block's.
     const bool full = inside && c0 == pxb && c1 == pxb + kBlock - 1 && r0 == pyb && r1 == pyb + kBlock - 1;
@@ -431,12 +382,13 @@ class TileRaster {
           for (int s = 0; s < S; s++) {
             if (Inside && !TestEach) {
               storeI(ids_[s] + idx, idLanes);
-              if (WriteDepth) store(depth_[s] + idx, z[s]);
+              if (WriteDepth && writeDepth) store(depth_[s] + idx, z[s]);
               continue;
             }
             if (bits(pass[s]) != 15) all = false;
             storeI(ids_[s] + idx, select(pass[s], idLanes, L::loadI(ids_[s] + idx)));
-            if (WriteDepth) store(depth_[s] + idx, select(pass[s], z[s], L::load(depth_[s] + idx)));
+            // (WriteDepth: the instantiation may write; writeDepth: this draw does, C4's mask)
+            if (WriteDepth && writeDepth) store(depth_[s] + idx, select(pass[s], z[s], L::load(depth_[s] + idx)));
           }
           continue;
         }
@@ -532,131 +484,9 @@ class TileRaster {
     dirtyX0_ = dirtyY0_ = kTile, dirtyX1_ = dirtyY1_ = -1;
   }
 
-  // --- colour ---
+  // --- colour: pixel_colour.h (interpolation, Gouraud, Phong, text) ---
   void colourAt(ShadeSetup& ss, int px, int py, int lanesNeeded, F4 rgba[4], I4* keep) {
-    if (ss.state->shading == Shading::Interpolated) interpolateColour(ss, px, py, rgba, keep);
-    else if (ss.state->shading == Shading::PerPixel) phongShade(ss, px, py, rgba, lanesNeeded);
-    else glyphColour(ss, px, py, rgba, lanesNeeded);
-  }
-
-  // The perspective-correct planes of the triangle's attributes (see the top of this file),
-  // set up as llvmpipe's setup does (its lp_state_setup.c, in float, the same operations in
-  // the same order, about the window's origin), so the two interpolate alike: with corners
-  // p0, p1, p2 in llvmpipe's order (as drawn for a front face; p1, p0, p2 for a back face),
-  // each attribute times 1/w (and 1/w itself) is a plane  a(X, Y) = c + dadx X + dady Y.
-  void setupPlanes(ShadeSetup& ss) {
-    const int n = ss.state->attributes;
-    const RasterVertex* p[3] = {ss.v[0], ss.v[1], ss.v[2]};
-    const float* attr[3] = {ss.attr[0], ss.attr[1], ss.attr[2]};
-    if (ss.back) {  // ss.v is (0, 2, 1) of the drawn order; llvmpipe's is (1, 0, 2)
-      p[0] = ss.v[2], p[1] = ss.v[0], p[2] = ss.v[1];
-      attr[0] = ss.attr[2], attr[1] = ss.attr[0], attr[2] = ss.attr[1];
-    }
-    const float centre = S > 1 ? 0.0f : 0.5f;  // single-sampled: the half pixel is in c
-    const float x0c = p[0]->x - centre, y0c = p[0]->y - centre;
-    const float dx01 = p[0]->x - p[1]->x, dy01 = p[0]->y - p[1]->y;
-    const float dx20 = p[2]->x - p[0]->x, dy20 = p[2]->y - p[0]->y;
-    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-    ss.edgeOn = !(std::fabs(ooa) < 3.0e38f);  // no area in the unsnapped positions
-    const float dx20o = dx20 * ooa, dy20o = dy20 * ooa, dx01o = dx01 * ooa, dy01o = dy01 * ooa;
-    ss.planes = uint32_t(x_.planes.size());
-    x_.planes.resize(x_.planes.size() + size_t(4 * (3 * (n + 1) + n)));
-    float* out = &x_.planes[ss.planes];
-    auto put = [&](int slot, float v) { std::fill_n(out + 4 * slot, 4, v); };
-    for (int a = 0; a <= n; a++) {
-      // Attribute a premultiplied by 1/w; the last plane is 1/w itself.
-      float v[3];
-      for (int i = 0; i < 3; i++) v[i] = a < n ? attr[i][a] * p[i]->invW : p[i]->invW;
-      const float da01 = v[0] - v[1], da20 = v[2] - v[0];
-      const float dadx = da01 * dy20o - da20 * dy01o;
-      const float dady = da20 * dx01o - da01 * dx20o;
-      put(3 * a, dadx), put(3 * a + 1, dady), put(3 * a + 2, v[0] - (dadx * x0c + dady * y0c));
-    }
-    for (int a = 0; a < n; a++) put(3 * (n + 1) + a, (attr[0][a] + attr[1][a] + attr[2][a]) / 3.0f);
-    ss.planesReady = true;
-  }
-
-  // The attributes at the centres of pixels px .. px+3 of row py, `count` of them from the
-  // first (Gouraud: the chapter's I_P, perspective-correct): each plane over the 1/w plane.
-  void interpolate(ShadeSetup& ss, int px, int py, int count, F4* out) {
-    if (!ss.planesReady) setupPlanes(ss);
-    const int n = ss.state->attributes;
-    const float* p = &x_.planes[ss.planes];
-    if (ss.edgeOn) {
-      for (int a = 0; a < count; a++) out[a] = L::load(p + 4 * (3 * (n + 1) + a));
-      return;
-    }
-    const float centre = S > 1 ? 0.5f : 0.0f;
-    const F4 X = L::splat(float(px) + centre) + L::lanes(0, 1, 2, 3), Y = L::splat(float(py) + centre);
-    auto plane = [&](int a) { return (L::load(p + 12 * a + 8) + L::load(p + 12 * a) * X) + L::load(p + 12 * a + 4) * Y; };
-    const F4 inv = L::splat(1.0f) / plane(n);
-    for (int a = 0; a < count; a++) out[a] = plane(a) * inv;
-  }
-
-  // Gouraud shading (and unlit fills, flat shading's equal corners, strokes, points): the
-  // vertex colours interpolated. A round point's corner (attributes 4, 5) outside the unit
-  // disc is discarded, as P3D's point shader does.
-  void interpolateColour(ShadeSetup& ss, int px, int py, F4 rgba[4], I4* keep) {
-    if (!ss.state->roundPoints) return interpolate(ss, px, py, 4, rgba);
-    F4 v[6];
-    interpolate(ss, px, py, 6, v);
-    for (int ch = 0; ch < 4; ch++) rgba[ch] = v[ch];
-    if (keep) *keep = v[4] * v[4] + v[5] * v[5] <= L::splat(1.0f);
-  }
-
-  // Phong shading: the eye-space position and normal interpolated, the normal renormalised
-  // (and negated on a back face: two-sided lighting), the lighting evaluated per pixel (C1).
-  // Interpolated unit normals are shorter than 1 inside a triangle and vanish where the
-  // vertex normals are opposite: then the normal facing the eye stands in (as the GLSL does).
-  void phongShade(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
-    const DrawState& st = *ss.state;
-    F4 v[13];
-    interpolate(ss, px, py, st.attributes, v);
-    float out[4][4] = {};
-    shading::MaterialParams m = st.material;
-    for (int j = 0; j < 4; j++) {
-      if (!(lanesNeeded >> j & 1)) continue;
-      const glm::vec3 P(lane(v[0], j), lane(v[1], j), lane(v[2], j));
-      const glm::vec3 raw(lane(v[3], j), lane(v[4], j), lane(v[5], j));
-      const float len = glm::length(raw), plen = glm::length(P);
-      const glm::vec3 toEye = plen > 0.0f ? -P / plen : glm::vec3(0, 0, 1);
-      glm::vec3 N = len > 1e-6f ? raw / len : toEye;
-      if (ss.back) N = -N;
-      if (st.vertexColours) {
-        m.kd = glm::vec4(lane(v[6], j), lane(v[7], j), lane(v[8], j), lane(v[9], j));
-        m.ka = glm::vec3(lane(v[10], j), lane(v[11], j), lane(v[12], j));
-      }
-      const glm::vec3 c = shading::shadePoint(m, st.lights, st.lightCount, st.orthographic, P, N);
-      out[0][j] = c.r, out[1][j] = c.g, out[2][j] = c.b, out[3][j] = m.kd.a;
-    }
-    for (int ch = 0; ch < 4; ch++) rgba[ch] = L::load(out[ch]);
-  }
-
-  // text(): the glyph atlas sampled as GL_LINEAR with GL_CLAMP_TO_EDGE (the four texels
-  // around the point, weighted by its distance to their centres), times the fill's alpha.
-  void glyphColour(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
-    const DrawState& st = *ss.state;
-    F4 uv[2];
-    interpolate(ss, px, py, 2, uv);
-    const GlyphAtlas& at = *st.atlas;
-    float alpha[4] = {};
-    for (int j = 0; j < 4; j++) {
-      if (!(lanesNeeded >> j & 1)) continue;
-      const float s = lane(uv[0], j) * float(at.width) - 0.5f, t = lane(uv[1], j) * float(at.height) - 0.5f;
-      const float fs = std::floor(s), ft = std::floor(t);
-      if (!std::isfinite(fs) || !std::isfinite(ft)) continue;
-      const float a = s - fs, b = t - ft;
-      auto texel = [&](float x, float y) {
-        const int ix = std::clamp(int(std::clamp(x, -1.0f, 1e6f)), 0, at.width - 1);
-        const int iy = std::clamp(int(std::clamp(y, -1.0f, 1e6f)), 0, at.height - 1);
-        return float(at.alpha[size_t(iy) * size_t(at.width) + size_t(ix)]) / 255.0f;
-      };
-      const float top = texel(fs, ft) * (1 - a) + texel(fs + 1, ft) * a;
-      const float bottom = texel(fs, ft + 1) * (1 - a) + texel(fs + 1, ft + 1) * a;
-      alpha[j] = st.colour.a * (top * (1 - b) + bottom * b);
-    }
-    for (int ch = 0; ch < 3; ch++) rgba[ch] = L::splat(st.colour[ch]);
-    rgba[3] = L::load(alpha);
+    PixelColour<L, S>(x_.planes).colourAt(ss, px, py, lanesNeeded, rgba, keep);
   }
 
   // --- the write: P3D's BLEND (contract C4), rgb = src a + dst (1 - a), alpha = src.a + dst.a ---
@@ -710,71 +540,6 @@ class TileRaster {
   int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
 };
 
-// --- the resolve: each pixel's samples averaged ---
-// RGBA8 as llvmpipe's resolve computes it (measured: it agrees to the level over the 87
-// comparison scenes, where an integer average differs in one pixel of nine): each sample
-// as a float (level / 255), summed in order, times 1 / S, back to a level halves-to-even.
-template <class L>
-typename L::F4 channel(typename L::I4 packed, int ch) {
-  return toFloat(shiftRight(packed, 8 * ch) & L::splatI(255)) * L::splat(1.0f / 255.0f);
-}
-template <class L, int S, bool Float>
-void resolveTileT(Targets& t, int tile) {
-  using F4 = typename L::F4;
-  using I4 = typename L::I4;
-  const int x0 = (tile % t.tilesX) * kTile, y0 = (tile / t.tilesX) * kTile;
-  const int w = std::min(kTile, t.width - x0), h = std::min(kTile, t.height - y0);
-  const uint8_t* state = &t.blockState[size_t(tile) * kBlocksPerTile];
-  const glm::vec4 clear = t.clearColour[size_t(tile)];
-  const uint32_t clear8 = pack8(clear);
-  for (int ly = 0; ly < h; ly++) {
-    uint32_t* out8 = &t.picture8[size_t(y0 + ly) * size_t(t.width) + size_t(x0)];
-    float* outF = Float ? &t.pictureF[(size_t(y0 + ly) * size_t(t.width) + size_t(x0)) * 4] : nullptr;
-    for (int lx = 0; lx < w; lx += 4) {
-      const int n = std::min(4, w - lx);
-      const size_t i = size_t(ly) * kTile + size_t(lx);
-      uint32_t px8[4];
-      float pxF[4][4];
-      if (state[(ly / kBlock) * (kTile / kBlock) + lx / kBlock] & Targets::kColourCleared) {
-        for (int j = 0; j < 4; j++) {
-          px8[j] = clear8;
-          for (int ch = 0; ch < 4; ch++) pxF[ch][j] = unit(clear[ch]);
-        }
-      } else if (Float) {
-        F4 avg[4];
-        for (int ch = 0; ch < 4; ch++) {
-          F4 acc = L::load(t.colourFAt(tile) + (size_t(0) * 4 + size_t(ch)) * t.planeSize() + i);
-          for (int s = 1; s < S; s++) acc = acc + L::load(t.colourFAt(tile) + (size_t(s) * 4 + size_t(ch)) * t.planeSize() + i);
-          avg[ch] = acc * L::splat(1.0f / float(S));
-          store(pxF[ch], avg[ch]);
-        }
-        auto level = [](F4 c) {
-          return truncate(min(max(c, L::splat(0.0f)), L::splat(1.0f)) * L::splat(255.0f) + L::splat(0.5f));
-        };
-        storeI(px8, level(avg[0]) | shiftLeft(level(avg[1]), 8) | shiftLeft(level(avg[2]), 16) |
-                        shiftLeft(level(avg[3]), 24));
-      } else if (S == 1) {
-        storeI(px8, L::loadI(t.colour8At(tile) + i));
-      } else {
-        I4 samples[S];
-        for (int s = 0; s < S; s++) samples[s] = L::loadI(t.colour8At(tile) + size_t(s) * t.planeSize() + i);
-        I4 out = L::splatI(0);
-        for (int ch = 0; ch < 4; ch++) {
-          F4 acc = channel<L>(samples[0], ch);
-          for (int s = 1; s < S; s++) acc = acc + channel<L>(samples[s], ch);
-          out = out | shiftLeft(roundToInt(acc * L::splat(1.0f / float(S)) * L::splat(255.0f)), 8 * ch);
-        }
-        storeI(px8, out);
-      }
-      if (n == 4) std::memcpy(out8 + lx, px8, 16);
-      else std::memcpy(out8 + lx, px8, size_t(n) * 4);
-      if (Float)
-        for (int j = 0; j < n; j++)
-          for (int ch = 0; ch < 4; ch++) outF[size_t(lx + j) * 4 + size_t(ch)] = pxF[ch][j];
-    }
-  }
-}
-
 template <class L>
 void rasterTileWith(const Frame& f, Targets& t, int tile, TileScratch& x) {
   switch (t.pattern.count * 2 + (t.floats ? 1 : 0)) {
@@ -789,32 +554,11 @@ void rasterTileWith(const Frame& f, Targets& t, int tile, TileScratch& x) {
   }
 }
 
-template <class L>
-void resolveTileWith(Targets& t, int tile) {
-  switch (t.pattern.count * 2 + (t.floats ? 1 : 0)) {
-    case 2: return resolveTileT<L, 1, false>(t, tile);
-    case 3: return resolveTileT<L, 1, true>(t, tile);
-    case 4: return resolveTileT<L, 2, false>(t, tile);
-    case 5: return resolveTileT<L, 2, true>(t, tile);
-    case 8: return resolveTileT<L, 4, false>(t, tile);
-    case 9: return resolveTileT<L, 4, true>(t, tile);
-    case 16: return resolveTileT<L, 8, false>(t, tile);
-    default: return resolveTileT<L, 8, true>(t, tile);
-  }
-}
-
 }  // namespace
 
 void rasterTile(const Frame& frame, Targets& targets, int tile, TileScratch& scratch, bool reference) {
   if (reference) rasterTileWith<Scalar>(frame, targets, tile, scratch);
   else rasterTileWith<Lanes>(frame, targets, tile, scratch);
-}
-
-void resolveTile(Targets& targets, int tile, bool reference) {
-  if (!targets.dirty[size_t(tile)]) return;
-  if (reference) resolveTileWith<Scalar>(targets, tile);
-  else resolveTileWith<Lanes>(targets, tile);
-  targets.dirty[size_t(tile)] = 0;
 }
 
 }  // namespace p3d::cpu

@@ -10,9 +10,10 @@
 //   buffer); when the tile's opaque triangles are through, shadeVisible() gives each pixel
 //   its colour once per triangle that shows in it:
 //   interpolateColour() / phongShade() / glyphColour()   the colour at the pixel's centre
+//                       (pixel_colour.h: Gouraud interpolation and per-pixel Phong)
 //   writeSamples()      into each sample the triangle shows in (blended as P3D where it may be
 //                       translucent: such triangles are shaded as they come, in order)
-//   resolveTile()       each pixel's samples averaged into the picture
+//   resolveTile()       each pixel's samples averaged into the picture (targets.cpp)
 #pragma once
 #include "frame.h"
 
@@ -45,6 +46,10 @@ void rasterTile(const Frame& frame, Targets& targets, int tile, TileScratch& scr
 
 // The tile's samples averaged into the picture, if anything changed it since the last time.
 void resolveTile(Targets& targets, int tile, bool reference = false);
+
+// updatePixels(): the picture (width x height RGBA8, rows top to bottom) into every sample of
+// every pixel; depth untouched (targets.cpp).
+void writePicture(Targets& targets, const uint8_t* rgba);
 
 // Allocates the targets for width x height at `pattern` (all samples transparent black,
 // depth 1). False when the memory is not there.
