@@ -44,10 +44,12 @@ check "[F2] a failing --out pattern: one message (not one per frame), exit 1" '[
 HARD_CASE=saveframe HARD_ARG='nodir/sf-####.png' "$exe" --headless --frames 5 --out sf.png 2>err; rc=$?
 check "[F2] a failing saveFrame(): Processing's one message, the sketch goes on (its picture written), exit 1" '[ $rc -eq 1 ] && says err "saveFrame(): cannot write nodir/sf-0001.png" && [ "$(grep -c saveFrame err)" -eq 1 ] && png_ok sf.png'
 if [ $asan -eq 0 ]; then
-  # size(16384, 16384): 1 GB of RGBA read back, under a 2 GB address-space limit (ASan's
-  # shadow memory needs more than any limit: skipped in the sanitizer run).
+  # size(16384, 16384) under a 2 GB address-space limit (ASan's shadow memory needs more than
+  # any limit: skipped in the sanitizer run).
+  # The CPU renderer (the headless default) makes its buffers at size(): 3 GB here, so it is
+  # size() that fails, with one message. (A read-back that fails is unit Save.*'s.)
   ( ulimit -v 2000000; HARD_CASE=big "$exe" --headless --frames 1 --out big.png 2>err; echo $? >rc )
-  check "[F2] a read-back that does not fit in memory: exit 1, one message, no picture" '[ "$(cat rc)" = 1 ] && says err "cannot write big.png: out of memory reading the 16384x16384 frame back" && ! grep -q terminate err && [ ! -e big.png ]'
+  check "[F2] buffers that do not fit in memory: exit 1, one message, no picture" '[ "$(cat rc)" = 1 ] && says err "size(16384, 16384): cannot allocate 3072 MB for the 16384x16384 frame" && ! grep -q terminate err && [ ! -e big.png ]'
 fi
 check "[F1] no temporary file left by any of these" '[ -z "$(ls -A | grep -i tmp)" ]'
 cd ..

@@ -232,7 +232,7 @@ const SketchCase kSketches[] = {
     {"fig13_03_phong", "--mouse 100,80 --frames 2", 4, ""},
     {"fig13_04_blinn", "--mouse 100,80 --frames 2", 4, ""},
     {"fig13_05_cook_torrance_metals", "--mouse 100,80 --frames 2", 4, ""},
-    {"fig13_06_constant_vs_smooth", "--mouse 100,80 --frames 2", 4, ""},
+    {"fig13_06_constant_vs_smooth", "--mouse 100,80 --frames 2", 16, "text labels (2 levels on 5 glyph pixels): the atlas filtered in float"},
     {"fig13_07_08_gouraud_quad", "--mouse 100,80 --frames 2", 16, "text labels: the atlas filtered in float"},
     {"fig13_09_gouraud_vs_phong", "--mouse 100,80 --frames 2", 4, ""},
     {"mixture_grid", "--mouse 200,150 --frames 2", 6000, "coplanar box faces: z-fighting decided by 24-bit depth"},

@@ -330,6 +330,18 @@ test_image() {
   say "  window@$x1 vs window@$x2 differ in $box (centre $cx,$cy); the sphere spans 100..300 x 50..250"
   ((bx >= 100 && by >= 50 && bx + bw <= 300 && by + bh <= 250)) || fail "differences outside the sphere: $box"
   ((cx > 200 && cx < 260 && cy > 90 && cy < 150)) || fail "differences not centred on the highlight: $box"
+  # Issue 17: Xvfb's GL is llvmpipe, a software rasteriser, so in the window the CPU renderer
+  # draws (GL only shows its picture) and the picture is the headless one exactly (the
+  # pointer is outside the window: the mouse stays at --mouse); --renderer gl draws with GL.
+  local counters
+  xdo mousemove 1000 740
+  counters=$(timeout 60 "$bin/shininess" --mouse 200,150 --frames 3 --counters --out "$work/window-cpu.png" 2>/dev/null)
+  grep -q 'renderer=cpu backend="window (GLFW)"' <<<"$counters" || fail "software GL in a window: not the CPU renderer ($counters)"
+  timeout 60 "$bin/shininess" --headless --mouse 200,150 --frames 3 --out "$work/headless-cpu.png" >/dev/null 2>&1
+  cmp -s "$work/window-cpu.png" "$work/headless-cpu.png" || fail "the CPU renderer's window frame differs from headless"
+  counters=$(timeout 60 "$bin/shininess" --renderer gl --frames 3 --counters --out "$work/window-gl.png" 2>/dev/null)
+  grep -q 'renderer=gl backend="window (GLFW)"' <<<"$counters" || fail "--renderer gl in a window: not GL ($counters)"
+  say "  window on llvmpipe: renderer=cpu, its frame identical to headless; --renderer gl: renderer=gl"
 }
 
 case $mode in
