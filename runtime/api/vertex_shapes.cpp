@@ -91,7 +91,7 @@ void beginShape(int kind) {
                                          "TRIANGLE_STRIP, QUADS, QUAD_STRIP, POLYGON); using POLYGON");
     kind = POLYGON;
   }
-  shape = p3d::State::Shape{};
+  shape.reset();  // (its memory kept)
   shape.open = true;
   shape.kind = kind;
 }
@@ -183,9 +183,9 @@ void endShape(int mode) {
     p3d::warnOnce("endShape:without", "endShape(): called without beginShape(); ignored");
     return;
   }
-  p3d::State::Shape shape = std::move(s.shape);
-  s.shape = p3d::State::Shape{};
-  std::vector<p3d::State::ShapeVertex> vs = std::move(shape.vertices);
+  p3d::State::Shape shape;
+  std::swap(shape, s.shape);  // closed now; its vertices are handed back at the end (memory kept)
+  std::vector<p3d::State::ShapeVertex>& vs = shape.vertices;
   bool coded = false;
   for (const auto& v : vs) coded = coded || v.code != p3d::kVertex;
   if (coded) {  // POLYGON with curves: the polyline P3D tessellates, each point with its source's colours
@@ -210,6 +210,7 @@ void endShape(int mode) {
     return;
   }
   p3d::api::emitShape(vs, kind, shape.normalCalls == 0, mode == CLOSE, nullptr);
+  if (!s.shape.open) std::swap(s.shape.vertices, vs), s.shape.vertices.clear();  // for the next beginShape()
 }
 
 namespace p3d::api {
@@ -238,6 +239,8 @@ void emitShape(const std::vector<State::ShapeVertex>& vs, int kind, bool autoNor
   if (fillKind && m.hasFill) {
     Mesh& mesh = g->fill;
     mesh.triangles = shapeTriangles(kind, pos);
+    mesh.positions.reserve(size_t(3 * n)), mesh.normals.reserve(size_t(3 * n));
+    g->colors.reserve(size_t(4 * n)), g->ambients.reserve(size_t(3 * n));
     std::vector<glm::vec3> normals;
     if (autoNormals) {
       glm::vec3 fallback = newellNormal(pos);

@@ -24,7 +24,7 @@ void State::beginFrame() {
   currentFalloff = {1, 0, 0};
   currentLightSpecular = {0, 0, 0};
   normal = {0, 0, 1};     // PGraphicsOpenGL.setGLSettings
-  shape = State::Shape{};  // a beginShape() left open by the last frame is dropped
+  shape.reset();  // a beginShape() left open by the last frame is dropped
 }
 
 void State::setCamera(glm::vec3 eye, glm::vec3 center, glm::vec3 up) {

@@ -125,6 +125,10 @@ struct State {
     int kind = 0;                  // processing.h POLYGON, TRIANGLES, ...
     int normalCalls = 0;           // Processing's normalMode: 0 AUTO, 1 SHAPE, 2+ VERTEX
     std::vector<ShapeVertex> vertices;
+    // No shape open; the vertex list keeps its memory (a sketch draws shapes of about the same
+    // size every frame: growing toroid's 61 strips or space_junk's 12,000 vertices from empty
+    // each time was most of their API time, reallocations and page faults, measured by perf).
+    void reset() { open = false, kind = 0, normalCalls = 0, vertices.clear(); }
   } shape;
   struct Style {                   // pushStyle()/popStyle()
     Material material;

@@ -21,6 +21,7 @@ int minimumVertices(int kind) {
 std::vector<uint32_t> shapeTriangles(int kind, const std::vector<glm::vec3>& pos) {
   const uint32_t n = uint32_t(pos.size());
   std::vector<uint32_t> t;
+  t.reserve(size_t(n) * 3);  // every kind has at most n triangles
   auto tri = [&t](uint32_t a, uint32_t b, uint32_t c) { t.insert(t.end(), {a, b, c}); };
   switch (kind) {
     case TRIANGLES:

@@ -12,6 +12,14 @@ bool affine(const glm::mat4& m) { return m[0][3] == 0 && m[1][3] == 0 && m[2][3]
 
 constexpr size_t kMaxBatchVertices = 1 << 18;  // beyond, draw and start again
 
+// Empties g but keeps its vectors' memory for the next batch.
+void clearKeepingCapacity(ImmediateGeometry& g) {
+  for (auto* v : {&g.fill.positions, &g.fill.normals, &g.fill.centroids, &g.colors, &g.ambients, &g.linePositions,
+                  &g.lineColors, &g.lineWeights, &g.pointPositions, &g.pointColors, &g.pointWeights})
+    v->clear();
+  g.fill.triangles.clear(), g.fill.lines.clear();
+}
+
 }  // namespace
 
 std::string termsKey(const DrawCall& dc) {
@@ -46,7 +54,10 @@ void ImmediateBatch::add(const DrawCall& dc, FrameCounters& counters) {
   if (!joins(dc, key)) {
     flush();
     counters.drawCalls++;  // one per batch
-    batch_ = std::make_shared<ImmediateGeometry>();
+    // The last batch's buffers again: a new one a batch grew from empty every frame, and its
+    // reallocations and page faults were a third of toroid's API time (measured with perf).
+    batch_ = spare_ ? std::move(spare_) : std::make_shared<ImmediateGeometry>();
+    clearKeepingCapacity(*batch_);
     call_ = dc;
     call_.modelview = glm::mat4(1);
     call_.normalMatrix = glm::mat3(1);
@@ -67,11 +78,13 @@ void ImmediateBatch::add(const DrawCall& dc, FrameCounters& counters) {
 
 void ImmediateBatch::flush() {
   if (!batch_) return;
+  std::shared_ptr<ImmediateGeometry> keep = batch_;
   call_.immediate = std::move(batch_);
   call_.mesh = call_.material.hasFill ? &call_.immediate->fill : nullptr;
-  draw_(call_);
+  draw_(call_);  // the vertex stage copies what it needs: nothing holds the geometry after it
   call_ = DrawCall{};
   batch_.reset();
+  if (keep.use_count() == 1) spare_ = std::move(keep);
 }
 
 }  // namespace p3d::cpu

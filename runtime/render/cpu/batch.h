@@ -27,6 +27,7 @@ class ImmediateBatch {
   bool joins(const DrawCall& dc, const std::string& key) const;
   std::function<void(const DrawCall&)> draw_;
   std::shared_ptr<ImmediateGeometry> batch_;
+  std::shared_ptr<ImmediateGeometry> spare_;  // the last batch, emptied, memory kept
   DrawCall call_;
   std::string key_;
 };

@@ -71,7 +71,11 @@ class CpuRenderer final : public Renderer {
 
   void draw(const DrawCall& dc) override {
     if (dc.immediate) {  // beginShape(), line(), point(): batched as P3D batches them
+      // The batching is vertex-stage time too (C5), with any batch it draws (counted once).
+      const auto start = Clock::now();
+      const double before = counters.vertexMs;
       batch_.add(dc, counters);
+      counters.vertexMs = before + msSince(start);
       return;
     }
     batch_.flush();
