@@ -29,7 +29,10 @@ class Geometry {
   void glyphs(const GlyphBatch& b, Frame& f);
 
  private:
-  struct ClipVertex;
+  struct ClipVertex {  // a vertex before the clip (clip.w may be <= 0), with its attributes
+    glm::vec4 clip;
+    float attr[2 * kMaxAttributes];
+  };
   uint32_t addVertex(Frame& f, glm::vec4 clip, int attributes, int sides);
   void addTriangle(Frame& f, const uint32_t v[3], uint32_t state, bool cull);
   void clipTriangle(Frame& f, const ClipVertex in[3], uint32_t state, int attributes, bool cull);
