@@ -26,14 +26,20 @@ void Geometry::init(int width, int height, const SamplePattern& pattern, Workers
 
 // A vertex with its window position (the viewport transform as llvmpipe computes it) and
 // room for `sides` sets of `attributes` floats.
-uint32_t Geometry::addVertex(Frame& f, vec4 clip, int attributes, int sides) {
-  RasterVertex v;
+// The perspective division and the viewport: window x, y in pixels (y up), depth 0..1, and
+// the position snapped to 1/256 pixel that coverage is decided from.
+void Geometry::toWindow(vec4 clip, RasterVertex& v) const {
   const float iw = 1.0f / clip.w;
   v.x = clip.x * iw * halfW_ + halfW_;
   v.y = clip.y * iw * halfH_ + halfH_;
   v.z = clip.z * iw * 0.5f + 0.5f;
   v.invW = iw;
   v.sx = snap(v.x), v.sy = snap(v.y);
+}
+
+uint32_t Geometry::addVertex(Frame& f, vec4 clip, int attributes, int sides) {
+  RasterVertex v;
+  toWindow(clip, v);
   v.attr = uint32_t(f.attributes.size());
   f.attributes.resize(f.attributes.size() + size_t(attributes) * size_t(sides));
   f.vertices.push_back(v);
@@ -181,12 +187,7 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
       RasterVertex& v = f.vertices[base + k];
       v.attr = uint32_t(attrBase + k * size_t(na) * size_t(sides));
       if (outcode_[k]) continue;
-      const float iw = 1.0f / c.w;
-      v.x = c.x * iw * halfW_ + halfW_;
-      v.y = c.y * iw * halfH_ + halfH_;
-      v.z = c.z * iw * 0.5f + 0.5f;
-      v.invW = iw;
-      v.sx = snap(v.x), v.sy = snap(v.y);
+      toWindow(c, v);
     }
   });
 

@@ -33,6 +33,7 @@ class Geometry {
     glm::vec4 clip;
     float attr[2 * kMaxAttributes];
   };
+  void toWindow(glm::vec4 clip, RasterVertex& v) const;
   uint32_t addVertex(Frame& f, glm::vec4 clip, int attributes, int sides);
   void addTriangle(Frame& f, const uint32_t v[3], uint32_t state, bool cull);
   void clipTriangle(Frame& f, const ClipVertex in[3], uint32_t state, int attributes, bool cull);
