@@ -30,3 +30,7 @@ foreach(pde ${P3D_BENCH_SCENES})
     add_dependencies(bench_vs_pjs ${scene})
   endif()
 endforeach()
+# Every sketch and example headless (the default renderer) beside --renderer gl, and the
+# chapter sketches beside another build (sketches_vs_gl.sh --baseline DIR): a table, no asserts.
+add_custom_target(bench_sketches_vs_gl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sketches_vs_gl.sh
+                                               --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} USES_TERMINAL)
