@@ -115,9 +115,12 @@ struct Targets {
   int width = 0, height = 0, tilesX = 0, tilesY = 0;
   SamplePattern pattern;
   bool floats = false;
-  std::vector<uint32_t> colour8;  // tiles x samples x kTile^2
-  std::vector<float> colourF;     // tiles x samples x 4 x kTile^2
-  std::vector<float> depth;       // tiles x samples x kTile^2
+  // Not initialised when allocated: every block starts as cleared (blockState), so no sample
+  // is read before a clear or a draw writes it (zero-filling them was a third of a blank
+  // sketch's start-up: page faults, by perf).
+  std::unique_ptr<uint32_t[]> colour8;  // tiles x samples x kTile^2
+  std::unique_ptr<float[]> colourF;     // tiles x samples x 4 x kTile^2
+  std::unique_ptr<float[]> depth;       // tiles x samples x kTile^2
   enum : uint8_t { kColourCleared = 1, kDepthCleared = 2 };
   std::vector<uint8_t> blockState;  // tiles x kBlocksPerTile
   std::vector<float> blockZmax;     // tiles x kBlocksPerTile: no depth in the block is larger

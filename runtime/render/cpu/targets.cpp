@@ -30,10 +30,11 @@ bool allocateTargets(Targets& t, int width, int height, const SamplePattern& pat
     t.width = width, t.height = height, t.pattern = pattern, t.floats = floats;
     t.tilesX = (width + kTile - 1) / kTile, t.tilesY = (height + kTile - 1) / kTile;
     const size_t planes = size_t(t.tiles()) * size_t(pattern.count);
-    t.colour8.assign(floats ? 0 : planes * t.planeSize(), 0u);
-    t.colourF.assign(floats ? planes * 4 * t.planeSize() : 0, 0.0f);
-    t.depth.assign(planes * t.planeSize(), 1.0f);
-    t.blockState.assign(size_t(t.tiles()) * kBlocksPerTile, 0);
+    // The samples as cleared to transparent black and depth 1, lazily (see Targets).
+    t.colour8.reset(floats ? nullptr : new uint32_t[planes * t.planeSize()]);
+    t.colourF.reset(floats ? new float[planes * 4 * t.planeSize()] : nullptr);
+    t.depth.reset(new float[planes * t.planeSize()]);
+    t.blockState.assign(size_t(t.tiles()) * kBlocksPerTile, Targets::kColourCleared | Targets::kDepthCleared);
     t.blockZmax.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
     t.blockZmin.assign(size_t(t.tiles()) * kBlocksPerTile, 1.0f);
     t.clearColour.assign(size_t(t.tiles()), glm::vec4(0));
@@ -53,21 +54,27 @@ bool allocateTargets(Targets& t, int width, int height, const SamplePattern& pat
 // itself (to the level; float targets within a rounding), so no resolve is due.
 void writePicture(Targets& t, const uint8_t* rgba) {
   const size_t plane = t.planeSize();
-  for (int y = 0; y < t.height; y++) {
-    const int gy = t.height - 1 - y;  // GL's rows: the bottom one first
-    for (int x = 0; x < t.width; x++) {
+  // Over the tiles' whole area: their samples beyond the window's edge get transparent black,
+  // as a clear would give them (a block is then no longer "cleared").
+  for (int gy = 0; gy < t.tilesY * kTile; gy++) {  // GL's rows: the bottom one first
+    for (int x = 0; x < t.tilesX * kTile; x++) {
       const int tile = (gy / kTile) * t.tilesX + x / kTile;
       const size_t i = size_t(gy % kTile) * kTile + size_t(x % kTile);
-      const uint8_t* p = rgba + (size_t(y) * size_t(t.width) + size_t(x)) * 4;
-      const size_t pixel = size_t(gy) * size_t(t.width) + size_t(x);
-      t.picture8[pixel] = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-      if (t.floats)
-        for (int ch = 0; ch < 4; ch++) t.pictureF[pixel * 4 + size_t(ch)] = float(p[ch]) / 255.0f;
+      const bool inside = x < t.width && gy < t.height;
+      static const uint8_t kNothing[4] = {0, 0, 0, 0};
+      const uint8_t* p = inside ? rgba + (size_t(t.height - 1 - gy) * size_t(t.width) + size_t(x)) * 4 : kNothing;
+      const uint32_t packed = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+      if (inside) {
+        const size_t pixel = size_t(gy) * size_t(t.width) + size_t(x);
+        t.picture8[pixel] = packed;
+        if (t.floats)
+          for (int ch = 0; ch < 4; ch++) t.pictureF[pixel * 4 + size_t(ch)] = float(p[ch]) / 255.0f;
+      }
       for (int s = 0; s < t.pattern.count; s++) {
         if (t.floats) {
           for (int ch = 0; ch < 4; ch++) t.colourFAt(tile)[(size_t(s) * 4 + size_t(ch)) * plane + i] = float(p[ch]) / 255.0f;
         } else {
-          t.colour8At(tile)[size_t(s) * plane + i] = t.picture8[pixel];
+          t.colour8At(tile)[size_t(s) * plane + i] = packed;
         }
       }
     }
