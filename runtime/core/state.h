@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "../include/p3d_shading_ids.h"
 #include "color.h"
 
 namespace p3d {
@@ -22,9 +23,12 @@ float quantize8(float v);
 float lightChannel(float v);
 
 // The chapter's extensions (not Processing): which specular reflection model, which shading
-// method. The values match the constants of processing.h.
-enum class SpecularModel { Processing = 0, Phong = 1, Blinn = 2, BlinnGaussian = 3, BlinnTrowbridgeReitz = 4, CookTorrance = 5 };
-enum class ShadingMethod { Flat = 0, Gouraud = 1, Phong = 2 };
+// method, with the ids of processing.h (p3d_shading_ids.h).
+enum class SpecularModel {
+  Processing = PROCESSING_SPECULAR, Phong = PHONG_SPECULAR, Blinn = BLINN_SPECULAR, BlinnGaussian = BLINN_GAUSSIAN,
+  BlinnTrowbridgeReitz = BLINN_TROWBRIDGE_REITZ, CookTorrance = COOK_TORRANCE
+};
+enum class ShadingMethod { Flat = FLAT_SHADING, Gouraud = GOURAUD_SHADING, Phong = PHONG_SHADING };
 
 struct Material {
   glm::vec4 fill{1, 1, 1, 1};  // k_d (and alpha)
@@ -121,6 +125,10 @@ struct State {
     int kind = 0;                  // processing.h POLYGON, TRIANGLES, ...
     int normalCalls = 0;           // Processing's normalMode: 0 AUTO, 1 SHAPE, 2+ VERTEX
     std::vector<ShapeVertex> vertices;
+    // No shape open; the vertex list keeps its memory (a sketch draws shapes of about the same
+    // size every frame: growing toroid's 61 strips or space_junk's 12,000 vertices from empty
+    // each time was most of their API time, reallocations and page faults, measured by perf).
+    void reset() { open = false, kind = 0, normalCalls = 0, vertices.clear(); }
   } shape;
   struct Style {                   // pushStyle()/popStyle()
     Material material;

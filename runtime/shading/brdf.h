@@ -1,7 +1,9 @@
 // brdf.h - the chapter's specular reflection models (section 13.2), header-only, for float
-// and double. The GLSL renderer (runtime/render/shaders/shading_models.glsl) mirrors these
-// names. The corrections to the chapter's formulas are explained in docs/shading/*.md, with their
-// sources (Blinn 1977, Cook and Torrance 1982, pbrt-v4).
+// and double: the independent reference. The renderers never include it: they run
+// runtime/shading/lighting.h, the same stable forms written once in float for C++ and GLSL,
+// which tests/brdf/test_shared.cpp holds to this text in double (`brdf` prints this one,
+// `brdf --float` that one). The corrections to the chapter's formulas are explained below
+// and in docs/shading/*.md, with their sources (Blinn 1977, Cook and Torrance 1982, pbrt-v4).
 //
 // Conventions shared by every function:
 //  * No input makes NaN or Inf: NaN, +-Inf, negative, denormal and huge arguments all give

@@ -110,21 +110,26 @@ for s in ambient specular shininess emissive; do
 done
 out=$(env "$egl_env" "$bin/emissive" --backend egl --frames 1 --counters --out e.png 2>/dev/null)
 check "--backend egl really uses EGL" 'grep -q "backend=\"headless (EGL surfaceless)\"" <<<"$out"'
-env "$egl_env" P3D_FAST=0 P3D_BACKEND=egl "$bin/emissive" --frames 2 --mouse 300,100 --out egl-mesh-emissive.png 2>/dev/null
-# Frames of spheres are drawn on the CPU, lit in C++: a headless run with no backend named
-# opens no GL context for them, so it needs neither library, and its pixels are the ones a
-# run with a context draws. A frame that does need GL then ends the sketch with the reason.
-out=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 2 --mouse 300,100 --counters --out nogl.png 2>err.txt); rc=$?
-check "frames of spheres need no GL library: exit 0, the picture of a run with OSMesa" '[ $rc -eq 0 ] && cmp -s nogl.png os-emissive.png && [ -z "$(grep -v ": wrote " err.txt)" ]'
-check "... and the counters say no context was opened" 'grep -q "cpu_spheres=1 backend=\"headless (no GL context opened)\"" <<<"$out"'
-err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/api_tour" --headless --frames 3 --out nogl-tour.png 2>&1 >/dev/null); rc=$?
-check "a frame that needs GL with neither library: exit 1 and the reason, no picture" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e nogl-tour.png ]'
-# The fallbacks below run the mesh path (P3D_FAST=0), which needs GL from the first frame:
-# a headless frame of spheres is drawn on the CPU and opens no context (checked after them).
-err=$(env "$egl_env" P3D_FAST=0 P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
+env "$egl_env" P3D_BACKEND=egl "$bin/emissive" --frames 2 --mouse 300,100 --out egl-mesh-emissive.png 2>/dev/null
+# The fallbacks between headless GL backends (--renderer gl: headless GL, whichever library).
+err=$(env "$egl_env" P3D_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8 "$bin/emissive" --headless --renderer gl --frames 1 --out fb.png 2>&1 >/dev/null); rc=$?
 check "without libOSMesa the default falls back to EGL with one notice" '[ $rc -eq 0 ] && [ -s fb.png ] && [ "$(grep -c "using EGL surfaceless" <<<"$err")" -eq 1 ]'
-err=$(P3D_FAST=0 P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_OSMESA_LIBRARY=/no P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --renderer gl --frames 1 --out none.png 2>&1 >/dev/null); rc=$?
 check "with neither library: exit 1 and a message, no crash" '[ $rc -eq 1 ] && grep -q "headless rendering is unavailable" <<<"$err" && [ ! -e none.png ]'
+err=$("$bin/emissive" --renderer vulkan 2>&1 >/dev/null); rc=$?
+check "bad --renderer exits 2 naming the flag" '[ $rc -eq 2 ] && grep -q -- "--renderer must be cpu or gl" <<<"$err"'
+out=$("$bin/emissive" --headless --renderer gl --frames 1 --counters --out rgl.png 2>/dev/null)
+check "--counters says which renderer ran" 'grep -q "renderer=gl backend=\"headless (OSMesa)\"" <<<"$out"'
+out=$("$bin/emissive" --headless --frames 1 --counters --out rcpu.png 2>/dev/null)
+check "headless by default: the CPU renderer, no GL context" 'grep -q "renderer=cpu backend=\"headless (no GL)\"" <<<"$out"'
+# Issue 17: a headless CPU run never loads a GL library. The dynamic loader names every
+# library it maps (LD_DEBUG=files: "file=libGL.so.1 ..."), dlopen()ed ones included; the same
+# run with --renderer gl must name some (so this check can fail).
+gl_libs='file=[^ ]*lib(GL|GLX|EGL|OSMesa|gallium|GLdispatch|glapi)[-._a-zA-Z0-9]*so'
+libs_cpu=$(LD_DEBUG=files "$bin/emissive" --headless --frames 2 --out ld-cpu.png 2>&1 >/dev/null | grep -Eo "$gl_libs" | sort -u)
+libs_gl=$(LD_DEBUG=files "$bin/emissive" --headless --renderer gl --frames 2 --out ld-gl.png 2>&1 >/dev/null | grep -Eo "$gl_libs" | sort -u)
+check "a headless CPU run loads no GL library (LD_DEBUG=files)" '[ -s ld-cpu.png ] && [ -z "$libs_cpu" ]'
+check "... while --renderer gl loads one (the check can see them)" '[ -s ld-gl.png ] && [ -n "$libs_gl" ]'
 err=$(P3D_OSMESA_LIBRARY=/no "$bin/emissive" --backend osmesa --frames 1 2>&1 >/dev/null); rc=$?
 check "--backend osmesa without the library: exit 1 naming it" '[ $rc -eq 1 ] && grep -q "OSMesa backend is not available" <<<"$err"'
 err=$("$bin/emissive" --backend vulkan 2>&1 >/dev/null); rc=$?
@@ -171,10 +176,10 @@ if [ -n "$fake" ]; then
       noprocs) echo "could not load the OpenGL functions";; oldgl) echo "OpenGL 3.3 is needed, the context has 2.1";; esac)
     err=$(FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --backend osmesa --frames 1 --out "ctx-$m.png" 2>&1 >/dev/null); rc=$?
     check "--backend osmesa, $m: exit 1, one message ($msg), no picture" '[ $rc -eq 1 ] && [ "$(grep -cF "$msg" <<<"$err")" -eq 1 ] && [ ! -e ctx-$m.png ]'
-    err=$(env "$egl_env" P3D_FAST=0 FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
+    err=$(env "$egl_env" FAKE_OSMESA=$m P3D_OSMESA_LIBRARY=$fake "$bin/emissive" --headless --renderer gl --frames 2 --mouse 300,100 --out "ctxfb-$m.png" 2>&1 >/dev/null); rc=$?
     check "default backend, $m: falls back to EGL with one notice, same picture" '[ $rc -eq 0 ] && [ "$(grep -cF "$msg; using EGL surfaceless" <<<"$err")" -eq 1 ] && cmp -s ctxfb-$m.png egl-mesh-emissive.png'
   done
-  err=$(P3D_FAST=0 FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
+  err=$(FAKE_OSMESA=nocontext P3D_OSMESA_LIBRARY=$fake P3D_EGL_LIBRARY=/no "$bin/emissive" --headless --renderer gl --frames 1 --out none2.png 2>&1 >/dev/null); rc=$?
   check "no context anywhere: exit 1 naming the OSMesa failure, no picture" '[ $rc -eq 1 ] && grep -qF "OSMesa could not create a GL 3.3 core context" <<<"$err" && [ ! -e none2.png ]'
 fi
 
@@ -205,46 +210,49 @@ check "--out /dev/null leaves /dev/null a device" '"$bin/emissive" --headless --
 
 # The program cache (runtime/render/program_cache.h): a first run saves the linked programs, a
 # second loads them and draws the same picture; damaged files are replaced, not trusted; off
-# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling. (`specular` with the
-# ray caster, P3D_FAST=1: three programs; on the CPU path it needs only its vertex pass.)
-P3D_FAST=1 P3D_PROGRAM_CACHE=0 "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-none.png 2>/dev/null
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-first.png 2>/dev/null; rc1=$?
+# with P3D_PROGRAM_CACHE=0; an unusable directory only means compiling. (`all_models` on GL:
+# one program per specular model.)
+pc() { "$bin/all_models" --headless --renderer gl --frames "$@" 2>/dev/null >/dev/null; }
+P3D_PROGRAM_CACHE=0 pc 2 --out pc-none.png
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-first.png; rc1=$?
 nfiles=$(ls "$tmp/pc"/*.bin 2>/dev/null | wc -l)
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-second.png 2>/dev/null; rc2=$?
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-second.png; rc2=$?
 check "program cache: a first run saves its programs ($nfiles files)" '[ $rc1 -eq 0 ] && [ "$nfiles" -ge 2 ]'
 check "program cache: the run that loads them draws the same picture" '[ $rc2 -eq 0 ] && cmp -s pc-none.png pc-first.png && cmp -s pc-none.png pc-second.png'
 for f in "$tmp/pc"/*.bin; do head -c 100 "$f" > "$f.cut"; mv "$f.cut" "$f"; done           # truncated
 f1=$(ls "$tmp/pc"/*.bin | head -n 1); printf 'P3DPROG1 garbage garbage garbage' > "$f1"        # lying header
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-damaged.png 2>/dev/null; rc=$?
+P3D_CACHE_DIR=$tmp/pc pc 2 --out pc-damaged.png; rc=$?
 big=$(find "$tmp/pc" -name '*.bin' -size +1k | wc -l)
 check "program cache: damaged files are recompiled and rewritten, same picture" '[ $rc -eq 0 ] && cmp -s pc-none.png pc-damaged.png && [ "$big" -eq "$nfiles" ]'
-P3D_FAST=1 P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off "$bin/specular" --headless --frames 1 --out pc-off.png 2>/dev/null
+P3D_PROGRAM_CACHE=0 P3D_CACHE_DIR=$tmp/pc-off pc 1 --out pc-off.png
 check "program cache: P3D_PROGRAM_CACHE=0 writes nothing" '[ ! -e "$tmp/pc-off" ]'
 : > not-a-dir
-err=$(P3D_FAST=1 P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/specular" --headless --frames 2 --mouse 250,100 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
+err=$(P3D_CACHE_DIR=$tmp/not-a-dir/pc "$bin/all_models" --headless --renderer gl --frames 2 --out pc-nodir.png 2>&1 >/dev/null); rc=$?
 check "program cache: an unusable directory only means compiling (silent, same picture)" '[ $rc -eq 0 ] && [ -z "$(grep -v ": wrote " <<<"$err")" ] && cmp -s pc-none.png pc-nodir.png'
+env -u P3D_CACHE_DIR XDG_CACHE_HOME=$tmp/xdg "$bin/all_models" --headless --renderer gl --frames 1 --out pc-xdg.png >/dev/null 2>&1
+check "program cache: in \$XDG_CACHE_HOME/p3d when P3D_CACHE_DIR is unset" '[ "$(ls "$tmp/xdg/p3d"/*.bin 2>/dev/null | wc -l)" -ge 2 ]'
 
 # Two backends (different builds of llvmpipe that refuse each other's binaries) keep their own
 # files: alternating them rewrites nothing.
-P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-a.png 2>/dev/null
 before=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}')
 sleep 0.05
-env "$egl_env" P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
-P3D_FAST=0 P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
+env "$egl_env" P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend egl --frames 1 --out two-b.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-two "$bin/emissive" --backend osmesa --frames 1 --out two-c.png 2>/dev/null
 after=$(cd "$tmp/pc-two" && ls -l --time-style=+%s.%N *.bin | awk '{print $6, $7}' | grep -F -x -f <(echo "$before") | sort)
 check "program cache: another backend's programs get their own files; none rewritten" '[ -n "$before" ] && [ "$after" = "$(sort <<<"$before")" ] && [ "$(ls "$tmp/pc-two"/*.bin | wc -l)" -eq $((2 * $(wc -l <<<"$before"))) ] && cmp -s two-a.png two-c.png'
 # A FIFO under an entry's name (or anything not a regular file) is not a cached program: it
 # is never opened (it would block start-up), and it is replaced by the program on store.
 rm -rf "$tmp/pc-fifo" && mkdir -p "$tmp/pc-fifo"
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-fifo "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-fifo1.png 2>/dev/null
+P3D_CACHE_DIR=$tmp/pc-fifo pc 1 --out pc-fifo1.png
 for f in "$tmp/pc-fifo"/*.bin; do rm "$f"; mkfifo "$f"; done
 start=$(date +%s%N)
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-fifo timeout 20 "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-fifo2.png 2>/dev/null; rc=$?
+P3D_CACHE_DIR=$tmp/pc-fifo timeout 20 "$bin/all_models" --headless --renderer gl --frames 1 --out pc-fifo2.png >/dev/null 2>&1; rc=$?
 secs=$(( ($(date +%s%N) - start) / 1000000000 ))
 check "program cache: FIFOs under the entries' names: no hang ($secs s), same picture, entries regular again" '[ $rc -eq 0 ] && cmp -s pc-fifo1.png pc-fifo2.png && [ -z "$(find "$tmp/pc-fifo" -name "*.bin" ! -type f)" ] && [ "$(find "$tmp/pc-fifo" -name "*.bin" -type f | wc -l)" -ge 2 ]'
 mkdir -p "$tmp/pc-full"
 (cd "$tmp/pc-full" && for i in $(seq 1 1005); do : > "old$i.bin"; done && touch -d 2000-01-01 old*.bin && touch -d 2001-01-01 old1000.bin old1001.bin old1002.bin old1003.bin old1004.bin old1005.bin)
-P3D_FAST=1 P3D_CACHE_DIR=$tmp/pc-full "$bin/specular" --headless --frames 1 --mouse 250,100 --out pc-full.png 2>/dev/null; rc=$?
+P3D_CACHE_DIR=$tmp/pc-full pc 1 --out pc-full.png; rc=$?
 left=$(ls "$tmp/pc-full"/old*.bin | wc -l); own=$(ls "$tmp/pc-full"/*.bin | grep -vc '/old')
 check "program cache: kept to 1000 files, the oldest removed ($left old, $own new)" '[ $rc -eq 0 ] && [ "$left" -eq 1000 ] && [ -e "$tmp/pc-full/old1005.bin" ] && [ "$own" -ge 2 ]'
 

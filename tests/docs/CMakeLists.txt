@@ -23,3 +23,7 @@ foreach(p ${p3d_docs_programs})
   endif()
 endforeach()
 gtest_discover_tests(test_docs TEST_PREFIX "docs." NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+# docs/architecture.md: every path it names exists, its functions are where it says, and the
+# runtime's folders include only what its table allows.
+add_test(NAME architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_architecture.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture PROPERTIES TIMEOUT 60)
