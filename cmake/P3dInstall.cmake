@@ -4,7 +4,7 @@
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
 set(p3d_install_targets p3d p3d_gl p3d_core glad p3d_java pde2cpp)
-foreach(t p3d_cpu p3d_shading)  # the renderers' libraries, where the build has them
+foreach(t p3d_cpu p3d_platform p3d_shading)  # the renderers' and backends' libraries, where the build has them
   if(TARGET ${t})
     list(APPEND p3d_install_targets ${t})
   endif()
@@ -13,7 +13,7 @@ endforeach()
 set_target_properties(p3d_java PROPERTIES EXPORT_NAME java)
 set_target_properties(p3d_gl PROPERTIES EXPORT_NAME gl)
 set_target_properties(p3d_core PROPERTIES EXPORT_NAME core)
-foreach(t p3d_cpu p3d_shading)
+foreach(t p3d_cpu p3d_platform p3d_shading)
   if(TARGET ${t})
     string(REPLACE "p3d_" "" short ${t})
     set_target_properties(${t} PROPERTIES EXPORT_NAME ${short})

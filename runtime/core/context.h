@@ -38,11 +38,6 @@ class Context {
   bool looping = true, redrawRequested = false, exitRequested = false;
   bool outputLost = false;  // a saveFrame() failed (its message printed): the run exits 1
   int requestedSamples = 2;  // Processing's smooth(): 2x MSAA
-  // Processing's way, for the benchmark (environment P3D_PLAIN): "1" turns both off,
-  // "shader" only the shader specialisation (one shader with every term of every light and a
-  // run-time model switch), "cull" only the back-face culling.
-  bool specialiseShaders = true;
-  bool cullHiddenBackFaces = true;
 
   // loadPixels()/updatePixels()/get()/set() (api/pixels.cpp): the canvas as Processing's int[]
   // pixels, 0xAARRGGBB, rows top to bottom. `pixelsLoaded`: the buffer is the picture as it is

@@ -233,6 +233,16 @@ std::vector<uint32_t> decodeUtf8(const std::string& s) {
   return out;
 }
 
+namespace {
+bool gFontNamed = false;  // setFontFile(): a test (or a student) can point at another font
+std::string gFontFile;
+}  // namespace
+
+void setFontFile(const std::string& path) {
+  gFontNamed = true;
+  gFontFile = path;
+}
+
 std::string findDefaultFontPath() {
   std::string why;
   return findDefaultFontPath(why);
@@ -241,10 +251,9 @@ std::string findDefaultFontPath() {
 // Every candidate must be a readable regular file (input_file.h): a name too long, a link
 // loop or a FIFO is "no font" with its reason, never an exception or a read that blocks.
 std::string findDefaultFontPath(std::string& why) {
-  const char* env = std::getenv("P3D_FONT");  // a test (or a student) can point at another font
-  if (env) {
-    if (isReadableRegularFile(env, why)) return env;
-    why = "P3D_FONT names " + std::string(env) + ": " + why;
+  if (gFontNamed) {  // P3D_FONT
+    if (isReadableRegularFile(gFontFile, why)) return gFontFile;
+    why = "P3D_FONT names " + gFontFile + ": " + why;
     return "";
   }
   const char* kDebian = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";

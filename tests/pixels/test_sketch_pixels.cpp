@@ -72,6 +72,17 @@ struct Tolerance {
 };
 constexpr Tolerance kSingleSample{"1x", false, 1, 0.002, -0.01, 0.01};
 constexpr Tolerance kMultisample{"msaa", true, 1, 0.03, -0.01, 0.40};
+// 3. The sketches as they are (2x, Processing's default, the CPU renderer's) against the
+//    reference drawn at the same standard 2x pattern (p3dref::Scene::samples): every interior
+//    pixel, edges between triangles included, is the mean of its two samples' triangle
+//    colours at the pixel centre in both, so the bound is one level everywhere inside the
+//    silhouette. Measured: max 1 in every case but one pixel of shininess 500 (2 levels: on a
+//    facet edge inside the tight highlight, where the two facets' colour planes, extrapolated
+//    to the pixel centre in float32, differ by ~28 levels over the pixel); so at most 2 pixels
+//    a case may be 2 levels off. Coverage is counted the same way (any sample): within 1% of
+//    the silhouette (measured: 4 pixels at most).
+constexpr Tolerance kDefault2x{"2x", false, 1, 0.01, -0.01, 0.01};
+constexpr long kDefault2xOverOne = 2;  // interior pixels 2 levels off, per case (never more)
 
 const auto* const kTempEnv = ::testing::AddGlobalTestEnvironment(new TempDir("p3d-pixels-"));
 
@@ -83,7 +94,7 @@ bool runSketch(const std::string& binDir, const SketchRun& r, const std::string&
   for (const auto& [frame, key] : r.keys) events += std::to_string(frame) + " key " + key + "\n";
   return p3dpixels::runSketch((fs::path(binDir) / r.sketch).string(),
                               "--frames " + std::to_string(r.frames) + " --mouse " +
-                                  std::to_string(r.mouseX) + "," + std::to_string(r.mouseY),
+                                  std::to_string(r.mouseX) + "," + std::to_string(r.mouseY) + r.extraArgs,
                               events, tag, img, error);
 }
 
@@ -91,6 +102,7 @@ bool runSketch(const std::string& binDir, const SketchRun& r, const std::string&
 struct Stats {
   double maxErr = 0, meanErr = 0;  // interior pixels against the reference's centre value
   long compared = 0;               // interior pixels compared
+  long overOne = 0;                // ... of which more than one level off
   long flat = 0;                   // ... of which lie inside a single triangle
   double flatMaxErr = 0;           // max error on those
   double outsideEnvelope = 0;      // max distance outside [lo, hi] on the other interior pixels
@@ -119,8 +131,10 @@ Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background) {
       if (p.covered && !p.interior) st.perimeter++;
       if (p.interior) {
         const bool flat = p.triangles == 1;
+        double pixelErr = 0;
         for (int k = 0; k < 3; k++) {
           double e = std::abs(double(q[k]) - p.rgb[k]);
+          pixelErr = std::max(pixelErr, e);
           st.maxErr = std::max(st.maxErr, e);
           if (flat) st.flatMaxErr = std::max(st.flatMaxErr, e);
           else st.outsideEnvelope = std::max(st.outsideEnvelope, outside(p, k, q[k]));
@@ -128,6 +142,7 @@ Stats compare(const p3d::Image& run, const p3dref::Image& ref, int background) {
         }
         st.compared++;
         st.flat += flat;
+        st.overOne += pixelErr > 1;
       }
       // Background "far from the spheres": no covered reference pixel within 2 pixels.
       bool far = true;
@@ -202,12 +217,16 @@ std::vector<Case> cases() {
   };
 }
 
-void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol) {
+void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol, int refSamples = 1,
+               const std::string& extraArgs = "") {
   p3d::Image run;
   std::string error;
   const std::string tag = c.name + "-" + tol.label;
-  ASSERT_TRUE(runSketch(binDir, c.run, tag, run, error)) << error;
-  const Scene scene = sceneFor(c.run);
+  SketchRun r = c.run;
+  r.extraArgs = extraArgs;
+  ASSERT_TRUE(runSketch(binDir, r, tag, run, error)) << error;
+  Scene scene = sceneFor(c.run);
+  scene.samples = refSamples;
   const p3dref::Image ref = p3dref::render(scene);
   ASSERT_EQ(run.width, ref.width);
   ASSERT_EQ(run.height, ref.height);
@@ -225,7 +244,12 @@ void checkCase(const Case& c, const std::string& binDir, const Tolerance& tol) {
   if (std::getenv("P3D_PIXELS_VERBOSE") || maxErr > tol.maxErr || st.outsideEnvelope > tol.maxErr)
     std::printf("%s", worstPixels(run, ref, 8).c_str());
   EXPECT_GT(st.compared, 10000);
-  EXPECT_LE(maxErr, tol.maxErr) << (tol.envelope ? "single-triangle interior pixels" : "interior");
+  if (&tol == &kDefault2x) {  // one level, but for a pixel or two on a facet edge in a sharp highlight
+    EXPECT_LE(maxErr, tol.maxErr + 1) << "interior";
+    EXPECT_LE(st.overOne, kDefault2xOverOne) << "interior pixels more than one level off";
+  } else {
+    EXPECT_LE(maxErr, tol.maxErr) << (tol.envelope ? "single-triangle interior pixels" : "interior");
+  }
   if (tol.envelope) {
     EXPECT_LE(st.outsideEnvelope, tol.maxErr) << "interior pixels crossed by triangle edges";
   }
@@ -242,6 +266,11 @@ auto caseName = [](const ::testing::TestParamInfo<Case>& i) { return i.param.nam
 class SketchPixels : public ::testing::TestWithParam<Case> {};
 TEST_P(SketchPixels, MatchesReference) { checkCase(GetParam(), P3D_BIN_DIR, kMultisample); }
 INSTANTIATE_TEST_SUITE_P(Chapter, SketchPixels, ::testing::ValuesIn(cases()), caseName);
+
+// The same sketches at 2x (the default) against the reference at the same 2x pattern.
+class Default2xPixels : public ::testing::TestWithParam<Case> {};
+TEST_P(Default2xPixels, MatchesReferenceAt2x) { checkCase(GetParam(), P3D_BIN_DIR, kDefault2x, 2, " --samples 2"); }
+INSTANTIATE_TEST_SUITE_P(Chapter, Default2xPixels, ::testing::ValuesIn(cases()), caseName);
 
 // The same sketches single-sampled: a much tighter check of lighting, mesh and raster.
 class SingleSamplePixels : public ::testing::TestWithParam<Case> {};
