@@ -8,7 +8,7 @@ cmake_minimum_required(VERSION 3.18)
 project(p3d LANGUAGES C CXX)
 # The repository's own build, or a part of a student's project (FetchContent, add_subdirectory):
 # then only the runtime and p3d_add_sketch(), not the repository's sketches and tests.
-string(COMPARE EQUAL "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" P3D_TOP_LEVEL)
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" P3D_TOP_LEVEL)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # build/compile_commands.json, for editors
 
 set(CMAKE_CXX_STANDARD 17)
