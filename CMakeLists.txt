@@ -128,7 +128,8 @@ p3d_add_cpu_renderer(p3d_cpu ${CMAKE_SOURCE_DIR}/runtime ${P3D_CPU_SOURCES})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
 add_library(p3d_runner OBJECT runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
-                              runtime/main/present.cpp runtime/main/guard.cpp runtime/main/process_setup.cpp)
+                              runtime/main/present.cpp runtime/main/guard.cpp runtime/main/process_setup.cpp
+                              runtime/main/probe_view.cpp)
 target_include_directories(p3d_runner PRIVATE runtime)
 target_link_libraries(p3d_runner PRIVATE p3d_core glad)
 target_compile_options(p3d_runner PRIVATE ${P3D_WARNINGS})

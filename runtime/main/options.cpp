@@ -50,6 +50,19 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
       o.hasMouse = true;
       o.mouseX = int(x);
       o.mouseY = int(y);
+    } else if (a == "--probe") {
+      std::string v;
+      if (!need(v)) return false;
+      size_t comma = v.find(',');
+      long x, y;
+      if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
+          x < 0 || x > 1000000 || y < 0 || y > 1000000) {
+        error = "--probe needs X,Y (the pixel: two whole numbers from 0), got '" + v + "'";
+        return false;
+      }
+      o.hasProbe = true;
+      o.probeX = int(x);
+      o.probeY = int(y);
     } else if (a == "--backend") {
       if (!need(o.backend)) return false;
       if (o.backend != "window" && o.backend != "osmesa" && o.backend != "egl") {
@@ -157,6 +170,11 @@ options:
                      of the CPU renderer's stages; api is the rest of the frame)
   --counters         print triangles and draw calls of the last frame, and which renderer
                      and backend ran, at exit
+  --probe X,Y        after the last frame, print the numbers behind pixel X,Y: the shape
+                     and lights, N L V H R, the angles, each term, the weights, each
+                     sample's share, the colour before and after rounding (CPU renderer).
+                     In a window F1 shows them at the pointer (F1 never reaches the
+                     sketch, and --record does not write it)
   --help             this text
 
 Environment: P3D_BACKEND (as --backend), P3D_FLOAT_TARGETS=1 (float colour buffers),

@@ -22,6 +22,8 @@ struct Options {
   bool counters = false;   // --counters: triangles and draw calls of the last frame
   std::string record;      // --record FILE: write the input received, in --events format
   std::string frameLog;    // --frame-log FILE: one timing line per frame (benchmarks)
+  bool hasProbe = false;   // --probe X,Y: explain that pixel after the last frame (probe_view.h)
+  int probeX = 0, probeY = 0;
 
   // --- from the environment (readEnvironment) ---
   bool backendFromEnvironment = false;  // `backend` came from P3D_BACKEND, not the command line

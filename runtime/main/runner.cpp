@@ -38,6 +38,7 @@ __attribute__((weak)) void mouseDragged();
 #include "guard.h"
 #include "options.h"
 #include "pacing.h"
+#include "probe_view.h"
 #include "process_setup.h"
 #include "surface.h"
 #include "processing.h"
@@ -146,6 +147,8 @@ int runSketch(int argc, char** argv, const std::string& name) {
     c.endFrame();
     surface.present(*c.renderer);  // the renderer draws; the platform side shows it
   }
+  ProbeView probe(opt, name);  // --probe X,Y and F1 (probe_view.h)
+  if (!failed && c.renderer) probe.attach(*c.renderer);
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;
@@ -188,6 +191,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
       InputEvent& e = queue[i];
       // A scripted press has no position: it happens where the mouse is.
       if (i >= fromWindow && e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;
+      if (probe.consume(e, c.renderer.get())) continue;  // F1: the runtime's, never the sketch's
       if (recorder.isOpen() && !recorder.write(tick, e, error)) {
         writeFailed(error);
         break;
@@ -208,12 +212,13 @@ int runSketch(int argc, char** argv, const std::string& name) {
       Clock::time_point t0 = Clock::now();
       const long long startNs = frameLog ? wallNs() : 0;
       beforeDraw();
+      if (c.renderer) probe.beforeFrame(*c.renderer, ::mouseX, ::mouseY);
       c.beginFrame();
       failed = !guarded(name, "draw", c.callbacks.draw);
       if (failed) break;
       lastCounters = c.renderer->counters;
       c.endFrame();
-      surface.present(*c.renderer);
+      surface.present(probe.view(*c.renderer));
       afterDraw();
       if (frameLog) {
         char line[160];
@@ -291,6 +296,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
     addLine("counters: triangles=%ld draw_calls=%ld renderer=%s backend=\"%s\" device=\"%s\"\n",
             lastCounters.triangles, lastCounters.drawCalls, surface.rendererKind().c_str(),
             surface.backendName().c_str(), c.renderer->description().c_str());
+  if (c.renderer && !failed) text += probe.report(*c.renderer);
   if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
   if (!recorder.close(error)) writeFailed(error);
   if (frameLog && std::fclose(frameLog) != 0)

@@ -140,9 +140,11 @@ std::unique_ptr<Renderer> Surface::open(int w, int h, int samples) {
   return r;
 }
 
-void Surface::present(Renderer& renderer) {
+void Surface::present(Renderer& renderer) { present(renderer.frameView()); }
+
+void Surface::present(const FrameView& view) {
   if (!presenter_ || !platform_ || !platform_->isWindow()) return;  // headless: nothing to show
-  presenter_->present(renderer.frameView(), *platform_);
+  presenter_->present(view, *platform_);
 }
 
 std::string Surface::backendName() const {

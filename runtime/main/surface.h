@@ -39,6 +39,8 @@ class Surface {
   std::unique_ptr<Renderer> open(int w, int h, int samples);
   // End of a frame: in a window, show the renderer's picture and swap.
   void present(Renderer& renderer);
+  // Shows `view` (the renderer's picture with the probe's overlay: probe_view.h).
+  void present(const FrameView& view);
   // For --counters: "cpu" or "gl", and the backend in words.
   std::string rendererKind() const { return cpu_ ? "cpu" : "gl"; }
   std::string backendName() const;

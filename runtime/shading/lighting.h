@@ -323,15 +323,19 @@ INLINE float cookTorrance(vec3 N, vec3 L, vec3 V, float m, float n, float k) {
 
 // ---- one light, one point ----------------------------------------------------------------
 
+// V, toward the eye: -P/|P|, or +z everywhere under ortho() for the chapter's models.
+// (Processing's own term, blinnPhongFactor(), uses -P/|P| even under ortho().)
+INLINE vec3 viewDirection(int model, vec3 P, bool orthographic) {
+  return orthographic && model != PROCESSING_SPECULAR ? vec3(0.0f, 0.0f, 1.0f) : -safeNormalize(P);
+}
+
 // The highlight of one light (L toward it) at P with unit normal N, before the light's
 // colour, falloff and spot factor and the material's ks.
 INLINE vec3 specularTerm(int model, IN(MaterialParams) m, vec3 L, vec3 P, vec3 N, bool orthographic) {
   if (model == PROCESSING_SPECULAR) return vec3(blinnPhongFactor(L, P, N, m.shininess));  // no N.L gate
   float NdotL = dot(N, L);
   if (!(NdotL > 0.0f)) return vec3(0.0f);  // the chapter's models: no highlight on the unlit side
-  // Toward the eye: -P/|P|, or +z everywhere under ortho(). (Processing's own term above
-  // uses -P/|P| even under ortho().)
-  vec3 V = orthographic ? vec3(0.0f, 0.0f, 1.0f) : -safeNormalize(P);
+  vec3 V = viewDirection(model, P, orthographic);
   if (model == PHONG_SPECULAR) return vec3(phong(dot(reflectDir(L, N), V), m.shininess));
   if (model == COOK_TORRANCE) {
     // The light reflected is rho_s E with E = I (N.L). Processing's diffuse term k_d I (N.L)
@@ -351,6 +355,27 @@ INLINE vec3 specularTerm(int model, IN(MaterialParams) m, vec3 L, vec3 P, vec3 N
   return vec3(trowbridgeReitz(NdotH, m.roughness));  // BLINN_TROWBRIDGE_REITZ
 }
 
+// The factors of one light at P (unit normal N): what shadeLight() multiplies, kept in one
+// record so that the pixel probe (runtime/render/cpu/probe.cpp) shows the numbers that made
+// the pixel rather than a second computation of them. A term `flags` leaves out is 0.
+struct LightTerms {
+  vec3 L;         // unit, toward the light
+  float falloff;  // f_i: 1 / (c + l d + q d^2), or 1
+  float spot;     // s_i: the cone's cos^exponent, or 1
+  float lambert;  // max(0, N.L)
+  vec3 specular;  // specularTerm(): the model's highlight before S_i, f_i, s_i and k_s
+};
+
+INLINE void lightTerms(IN(MaterialParams) m, IN(LightParams) l, int flags, int model, bool orthographic, vec3 P,
+                       vec3 N, OUT(LightTerms) t) {
+  vec3 lightPos = vec3(l.position);
+  t.L = (flags & LIGHT_DIRECTIONAL) != 0 ? -l.normal : safeNormalize(lightPos - P);
+  t.falloff = (flags & LIGHT_FALLOFF) != 0 ? falloffFactor(lightPos, P, l.falloff) : 1.0f;
+  t.spot = (flags & LIGHT_SPOT) != 0 ? spotFactor(lightPos, P, l.normal, l.spotCos, l.spotExp) : 1.0f;
+  t.lambert = (flags & LIGHT_DIFFUSE) != 0 ? lambertFactor(t.L, N) : 0.0f;
+  t.specular = (flags & LIGHT_SPECULAR) != 0 ? specularTerm(model, m, t.L, P, N, orthographic) : vec3(0.0f);
+}
+
 // Adds what light l gives point P (unit normal N) to `sum`: Processing's per-light sum,
 //   ambient  += A_i f_i
 //   diffuse  += D_i f_i s_i max(0, N.L)
@@ -358,14 +383,11 @@ INLINE vec3 specularTerm(int model, IN(MaterialParams) m, vec3 L, vec3 P, vec3 N
 // (f_i the falloff, s_i the spot factor), only the terms `flags` switch on.
 INLINE void shadeLight(IN(MaterialParams) m, IN(LightParams) l, int flags, int model, bool orthographic, vec3 P,
                 vec3 N, INOUT(LightSum) sum) {
-  vec3 lightPos = vec3(l.position);
-  vec3 L = (flags & LIGHT_DIRECTIONAL) != 0 ? -l.normal : safeNormalize(lightPos - P);
-  float falloff = (flags & LIGHT_FALLOFF) != 0 ? falloffFactor(lightPos, P, l.falloff) : 1.0f;
-  float spotf = (flags & LIGHT_SPOT) != 0 ? spotFactor(lightPos, P, l.normal, l.spotCos, l.spotExp) : 1.0f;
-  if ((flags & LIGHT_AMBIENT) != 0) sum.ambient += l.ambient * falloff;
-  if ((flags & LIGHT_DIFFUSE) != 0) sum.diffuse += l.diffuse * falloff * spotf * lambertFactor(L, N);
-  if ((flags & LIGHT_SPECULAR) != 0)
-    sum.specular += l.specular * falloff * spotf * specularTerm(model, m, L, P, N, orthographic);
+  LightTerms t;
+  lightTerms(m, l, flags, model, orthographic, P, N, t);
+  if ((flags & LIGHT_AMBIENT) != 0) sum.ambient += l.ambient * t.falloff;
+  if ((flags & LIGHT_DIFFUSE) != 0) sum.diffuse += l.diffuse * t.falloff * t.spot * t.lambert;
+  if ((flags & LIGHT_SPECULAR) != 0) sum.specular += l.specular * t.falloff * t.spot * t.specular;
 }
 
 // The colour: k_a sum(ambient) + k_d sum(diffuse) + k_s sum(specular) + k_e.

@@ -12,6 +12,7 @@
 #include "../../core/message.h"
 #include "batch.h"
 #include "geometry.h"
+#include "probe.h"
 #include "raster.h"
 #include "simd.h"
 #include "workers.h"
@@ -54,6 +55,7 @@ class CpuRenderer final : public Renderer {
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
+    drawNumber_ = 0;
     if (clearColor) clear(color);
     else command({cpu::Command::ClearDepth, glm::vec4(0)});
   }
@@ -63,6 +65,7 @@ class CpuRenderer final : public Renderer {
     // A clear hides everything before it: those tiles' lists start again.
     for (auto& b : frame_.bins) b.clear();
     command({cpu::Command::ClearAll, c});
+    if (probe_) probe_->noteClear(c, targets_.pattern.count);
   }
 
   void draw(const DrawCall& dc) override {
@@ -72,12 +75,19 @@ class CpuRenderer final : public Renderer {
     }
     batch_.flush();
     counters.drawCalls++;
+    drawNumber_++;
     const auto start = Clock::now();
     if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) {
+      const size_t first = frame_.states.size();
       geometry_.fill(dc, frame_);
       counters.triangles += dc.mesh->triangleCount();
+      if (probe_) labelStates(dc, first, "fill");
     }
-    if (dc.material.hasStroke && dc.strokeMesh && !dc.strokeMesh->lines.empty()) geometry_.meshLines(dc, frame_);
+    if (dc.material.hasStroke && dc.strokeMesh && !dc.strokeMesh->lines.empty()) {
+      const size_t first = frame_.states.size();
+      geometry_.meshLines(dc, frame_);
+      if (probe_) labelStates(dc, first, "stroke");
+    }
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -94,7 +104,10 @@ class CpuRenderer final : public Renderer {
     counters.drawCalls++;
     counters.triangles += long(b.vertices.size() / 15);
     const auto start = Clock::now();
+    drawNumber_++;
+    const size_t first = frame_.states.size();
     geometry_.glyphs(b, frame_);
+    if (probe_) labelStates(DrawCall{}, first, "text");
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -153,9 +166,14 @@ class CpuRenderer final : public Renderer {
   void drawImmediate(const DrawCall& dc) {
     const auto start = Clock::now();
     const ImmediateGeometry& g = *dc.immediate;
+    drawNumber_++;
+    size_t first = frame_.states.size();
     if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) geometry_.fill(dc, frame_);
+    if (probe_) labelStates(dc, first, "fill"), first = frame_.states.size();
     if (g.pointCount() > 0) geometry_.points(dc, frame_);
+    if (probe_) labelStates(dc, first, "point"), first = frame_.states.size();
     if (g.segmentCount() > 0) geometry_.strokes(dc, frame_);
+    if (probe_) labelStates(dc, first, "stroke");
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -184,7 +202,72 @@ class CpuRenderer final : public Renderer {
     counters.rasterMs += wall * (1 - share);
     counters.resolveMs += wall * share;
     frame_.reset();
+    if (probe_) probe_->vertices.clear(), probe_->labels.clear();
     glyphsPending_ = false;
+  }
+
+ public:
+  // --- the pixel probe (probe.h) ---
+  // From now on, what is written into pixel (x, y) (sketch coordinates, y down) is kept. What
+  // the pixel holds already is its starting point (as a clear would be).
+  void setProbe(int x, int y) {
+    flush();
+    if (x < 0 || y < 0 || x >= w_ || y >= h_) {
+      probe_.reset(), frame_.probe = nullptr;
+      return;
+    }
+    if (!probe_) probe_ = std::make_unique<cpu::ProbeCapture>();
+    if (probe_->x == x && probe_->y == h_ - 1 - y) return;  // the same pixel: its record goes on
+    probe_->x = x, probe_->y = h_ - 1 - y;
+    probe_->writes.clear();
+    frame_.probe = probe_.get();
+    // The samples as they are, one "clear" each.
+    const int tile = (probe_->y / cpu::kTile) * targets_.tilesX + x / cpu::kTile;
+    const int lx = x % cpu::kTile, ly = probe_->y % cpu::kTile;
+    const size_t i = size_t(ly) * cpu::kTile + size_t(lx);
+    const bool cleared = targets_.blockState[size_t(tile) * cpu::kBlocksPerTile + size_t((ly / cpu::kBlock) * (cpu::kTile / cpu::kBlock) + lx / cpu::kBlock)] &
+                         cpu::Targets::kColourCleared;
+    for (int s = 0; s < targets_.pattern.count; s++) {
+      glm::vec4 c = targets_.clearColour[size_t(tile)];
+      if (!cleared && targets_.floats) {
+        for (int ch = 0; ch < 4; ch++) c[ch] = targets_.colourFAt(tile)[(size_t(s) * 4 + size_t(ch)) * targets_.planeSize() + i];
+      } else if (!cleared) {
+        const uint32_t v = targets_.colour8At(tile)[size_t(s) * targets_.planeSize() + i];
+        for (int ch = 0; ch < 4; ch++) c[ch] = float((v >> (8 * ch)) & 255) / 255.0f;
+      }
+      cpu::ProbeWrite w;
+      w.kind = cpu::ProbeWrite::Clear;
+      w.samples = 1u << s;
+      w.colour = c;
+      probe_->writes.push_back(w);
+    }
+  }
+  bool probeReport(cpu::ProbeReport& out) {
+    if (!probe_) return false;
+    flush();
+    out = cpu::explainProbe(*probe_, targets_.pattern, targets_.floats, probe_->x, h_ - 1 - probe_->y);
+    return true;
+  }
+
+ private:
+  // The probe's names for the frame states [first, end) that one draw call made.
+  void labelStates(const DrawCall& dc, size_t first, const char* part) {
+    if (frame_.states.size() <= first) return;
+    cpu::ProbeLabel l;
+    l.part = part;
+    l.draw = drawNumber_;
+    const Mesh* m = dc.mesh;
+    if (std::string(part) == "text") l.shape = "text()";
+    else if (dc.immediate) l.shape = "beginShape() shape";
+    else if (m && m->sphereU >= 3) l.shape = "sphere() " + std::to_string(m->sphereU) + "x" + std::to_string(m->sphereV);
+    else if (m && m->closedConvex) l.shape = "box()";
+    static const char* kinds[] = {"ambientLight", "directionalLight", "pointLight", "spotLight"};
+    if (dc.lights.enabled)  // the lights shade::lightParams() keeps, in its order
+      for (int i = 0; i < dc.lights.count; i++)
+        if (shading::lightFlags(dc.lights.light[size_t(i)], dc.material) != 0)
+          l.lights.push_back(std::string(kinds[int(dc.lights.light[size_t(i)].kind)]) + " " + std::to_string(i + 1));
+    probe_->labels.resize(frame_.states.size());
+    for (size_t i = first; i < frame_.states.size(); i++) probe_->labels[i] = l;
   }
 
   int w_ = 0, h_ = 0;
@@ -197,9 +280,22 @@ class CpuRenderer final : public Renderer {
   cpu::ImmediateBatch batch_;
   uint64_t atlasVersion_ = 0;
   bool glyphsPending_ = false;  // text in the frame not drawn yet
+  int drawNumber_ = 0;          // draw calls this frame (the probe's "draw N")
+  std::unique_ptr<cpu::ProbeCapture> probe_;
 };
 
 }  // namespace
+
+bool setCpuProbe(Renderer& r, int x, int y) {
+  auto* cpu = dynamic_cast<CpuRenderer*>(&r);
+  if (cpu) cpu->setProbe(x, y);
+  return cpu != nullptr;
+}
+
+bool cpuProbeReport(Renderer& r, cpu::ProbeReport& out) {
+  auto* cpu = dynamic_cast<CpuRenderer*>(&r);
+  return cpu && cpu->probeReport(out);
+}
 
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
                                             std::string& error) {

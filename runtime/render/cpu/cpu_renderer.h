@@ -24,4 +24,11 @@ struct CpuRendererOptions {
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
                                             std::string& error);
 
+// The pixel probe (probe.h, issue 20): from now on `r` keeps what makes pixel (x, y) (sketch
+// coordinates, y down; outside the picture: no probe). False when r is not the CPU renderer.
+namespace cpu { struct ProbeReport; }
+bool setCpuProbe(Renderer& r, int x, int y);
+// The probed pixel explained, as of the last frame (false: no probe set, or not the CPU renderer).
+bool cpuProbeReport(Renderer& r, cpu::ProbeReport& out);
+
 }  // namespace p3d

@@ -84,7 +84,10 @@ struct Command {
 };
 constexpr uint32_t kCommand = 0x80000000u;
 
+struct ProbeCapture;  // probe.h
+
 struct Frame {
+  ProbeCapture* probe = nullptr;  // set while a pixel is probed (probe.h); the stages note what they make of it
   std::vector<RasterVertex> vertices;
   std::vector<float> attributes;
   std::vector<Triangle> triangles;

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "probe.h"
+
 namespace p3d::cpu {
 
 namespace {
@@ -294,6 +296,8 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
   // 3. The marked vertices' attributes: lit colours (Gouraud, flat: the chapter's I at each
   // vertex), the fill as is (unlit), or what Phong shading lights per pixel.
   const shading::MaterialParams material = st.material;
+  ProbeCapture* probe = lit && !phong ? f.probe : nullptr;  // probe.h: where each vertex colour was lit
+  if (probe) probe->vertices.resize(f.vertices.size());
   workers_->forRanges(n, 2048, [&](size_t b, size_t e) {
     shading::MaterialParams mp = material;
     for (size_t k = b; k < e; k++) {
@@ -322,6 +326,7 @@ void Geometry::fill(const DrawCall& dc, Frame& f) {
         const vec3 c = shading::shadePoint(mp, st.lights, st.lightCount, st.orthographic, P, normal);
         o[0] = c.r, o[1] = c.g, o[2] = c.b, o[3] = kd.a;
       };
+      if (probe) probe->vertices[base + k] = {true, flat, P, N, kd, ka};
       if (needs_[k] & 1 || !st.twoSided) light(out, N);
       if (st.twoSided && needs_[k] & 2) light(out + na, -N);  // back faces are lit with -N
     }

@@ -21,6 +21,8 @@
 #include <cstring>
 #include <new>
 
+#include "phong_pixel.h"
+#include "probe.h"
 #include "simd.h"
 
 namespace p3d::cpu {
@@ -119,6 +121,9 @@ class TileRaster {
     for (int s = 0; s < S; s++) ids_[s] = &x_.ids[size_t(s) * t.planeSize()];
     x_.setups.clear();
     x_.planes.clear();
+    const ProbeCapture* p = f.probe;
+    if (p && p->x >= x0_ && p->x < x0_ + kTile && p->y >= y0_ && p->y < y0_ + kTile)
+      probeIdx_ = size_t(p->y - y0_) * kTile + size_t((p->x - x0_) & ~3), probeLane_ = (p->x - x0_) & 3;
   }
 
   void run() {
@@ -445,13 +450,15 @@ class TileRaster {
         I4 keep = ones;
         colourAt(ss, px, py, bits(any), rgba, &keep);
         const I4 packed = Float ? L::splatI(0) : pack(rgba);
+        I4 written[S];
         for (int s = 0; s < S; s++) {
-          const I4 m = pass[s] & keep;
+          const I4 m = written[s] = pass[s] & keep;
           if (bits(m) != 15) all = false;
           if (!bits(m)) continue;
           writeSamples(st, s, idx, m, rgba, packed);
           if (writeDepth) store(depth_[s] + idx, select(m, z[s], L::load(depth_[s] + idx)));
         }
+        if (idx == probeIdx_) probeNote(ss, idx, written, rgba);
       }
       if (!Inside)
         for (int k = 0; k < 3; k++)
@@ -502,6 +509,7 @@ class TileRaster {
             writeSamples(*ss.state, s, idx, ones, rgba, packed, true);
             storeI(ids_[s] + idx, none);
           }
+          if (idx == probeIdx_) probeNote(ss, idx, nullptr, rgba);
           continue;
         }
         // On an edge: each triangle that shows, in turn.
@@ -524,12 +532,25 @@ class TileRaster {
               ids[s] = select(m[s], none, ids[s]);
               storeI(list[s], ids[s]);
             }
+            if (idx == probeIdx_) probeNote(ss, idx, m, rgba);
           }
         for (int s = 0; s < S; s++) storeI(ids_[s] + idx, none);
       }
     x_.setups.clear();
     x_.planes.clear();
     dirtyX0_ = dirtyY0_ = kTile, dirtyX1_ = dirtyY1_ = -1;
+  }
+
+  // The pixel probe (probe.h): triangle ss wrote the samples `masks` selects (null: all) of
+  // the group at idx, which holds the probed pixel, with colours rgba.
+  void probeNote(const ShadeSetup& ss, size_t idx, const I4* masks, const F4 rgba[4]) {
+    uint32_t samples = 0;
+    for (int s = 0; s < S; s++)
+      if (!masks || (bits(masks[s]) >> probeLane_ & 1)) samples |= 1u << s;
+    if (!samples || idx != probeIdx_) return;
+    const float colour[4] = {lane(rgba[0], probeLane_), lane(rgba[1], probeLane_), lane(rgba[2], probeLane_),
+                             lane(rgba[3], probeLane_)};
+    f_.probe->noteTriangle(f_, size_t(ss.state - f_.states.data()), ss.v, ss.attr, ss.back, samples, colour);
   }
 
   // --- colour ---
@@ -604,30 +625,20 @@ class TileRaster {
     if (keep) *keep = v[4] * v[4] + v[5] * v[5] <= L::splat(1.0f);
   }
 
-  // Phong shading: the eye-space position and normal interpolated, the normal renormalised
-  // (and negated on a back face: two-sided lighting), the lighting evaluated per pixel (C1).
-  // Interpolated unit normals are shorter than 1 inside a triangle and vanish where the
-  // vertex normals are opposite: then the normal facing the eye stands in (as the GLSL does).
+  // Phong shading: the eye-space position and normal interpolated, the lighting evaluated
+  // per pixel (C1) at the point phongPoint() makes of them.
   void phongShade(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
     const DrawState& st = *ss.state;
     F4 v[13];
     interpolate(ss, px, py, st.attributes, v);
     float out[4][4] = {};
-    shading::MaterialParams m = st.material;
     for (int j = 0; j < 4; j++) {
       if (!(lanesNeeded >> j & 1)) continue;
-      const glm::vec3 P(lane(v[0], j), lane(v[1], j), lane(v[2], j));
-      const glm::vec3 raw(lane(v[3], j), lane(v[4], j), lane(v[5], j));
-      const float len = glm::length(raw), plen = glm::length(P);
-      const glm::vec3 toEye = plen > 0.0f ? -P / plen : glm::vec3(0, 0, 1);
-      glm::vec3 N = len > 1e-6f ? raw / len : toEye;
-      if (ss.back) N = -N;
-      if (st.vertexColours) {
-        m.kd = glm::vec4(lane(v[6], j), lane(v[7], j), lane(v[8], j), lane(v[9], j));
-        m.ka = glm::vec3(lane(v[10], j), lane(v[11], j), lane(v[12], j));
-      }
-      const glm::vec3 c = shading::shadePoint(m, st.lights, st.lightCount, st.orthographic, P, N);
-      out[0][j] = c.r, out[1][j] = c.g, out[2][j] = c.b, out[3][j] = m.kd.a;
+      float at[13];
+      for (int a = 0; a < st.attributes; a++) at[a] = lane(v[a], j);
+      const PhongPoint p = phongPoint(st, at, ss.back);
+      const glm::vec3 c = shading::shadePoint(p.material, st.lights, st.lightCount, st.orthographic, p.P, p.N);
+      out[0][j] = c.r, out[1][j] = c.g, out[2][j] = c.b, out[3][j] = p.material.kd.a;
     }
     for (int ch = 0; ch < 4; ch++) rgba[ch] = L::load(out[ch]);
   }
@@ -708,6 +719,8 @@ class TileRaster {
   float* blockZmax_ = nullptr;
   float* blockZmin_ = nullptr;
   int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
+  size_t probeIdx_ = ~size_t(0);  // the probed pixel's group of four in this tile (none: ~0)
+  int probeLane_ = 0;             // and its lane there
 };
 
 // --- the resolve: each pixel's samples averaged ---
