@@ -60,9 +60,7 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
         error = "--probe needs X,Y (the pixel: two whole numbers from 0), got '" + v + "'";
         return false;
       }
-      o.hasProbe = true;
-      o.probeX = int(x);
-      o.probeY = int(y);
+      o.probes.push_back({int(x), int(y)});
     } else if (a == "--backend") {
       if (!need(o.backend)) return false;
       if (o.backend != "window" && o.backend != "osmesa" && o.backend != "egl") {
@@ -170,9 +168,10 @@ options:
                      of the CPU renderer's stages; api is the rest of the frame)
   --counters         print triangles and draw calls of the last frame, and which renderer
                      and backend ran, at exit
-  --probe X,Y        after the last frame, print the numbers behind pixel X,Y: the shape
-                     and lights, N L V H R, the angles, each term, the weights, each
-                     sample's share, the colour before and after rounding (CPU renderer).
+  --probe X,Y        print the numbers behind pixel X,Y with each saved frame (the last,
+                     or every one with ####): the shape and lights, N L V H R, the angles,
+                     each term, the weights, each sample's share, the colour before and
+                     after rounding (CPU renderer; repeat the flag for more pixels).
                      In a window F1 shows them at the pointer (F1 never reaches the
                      sketch, and --record does not write it)
   --help             this text

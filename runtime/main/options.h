@@ -2,8 +2,10 @@
 // variables the runtime reads: both are read here, once, and passed down (nothing below
 // runtime/main reads the environment).
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace p3d {
 
@@ -22,8 +24,7 @@ struct Options {
   bool counters = false;   // --counters: triangles and draw calls of the last frame
   std::string record;      // --record FILE: write the input received, in --events format
   std::string frameLog;    // --frame-log FILE: one timing line per frame (benchmarks)
-  bool hasProbe = false;   // --probe X,Y: explain that pixel after the last frame (probe_view.h)
-  int probeX = 0, probeY = 0;
+  std::vector<std::array<int, 2>> probes;  // --probe X,Y (repeatable): explain those pixels (probe_view.h)
 
   // --- from the environment (readEnvironment) ---
   bool backendFromEnvironment = false;  // `backend` came from P3D_BACKEND, not the command line

@@ -28,21 +28,29 @@ ProbeView::ProbeView(const Options& o, std::string sketch) : opt_(o), sketch_(st
 ProbeView::~ProbeView() = default;
 
 void ProbeView::attach(Renderer& r) {
-  if (!opt_.hasProbe) return;
-  attached_ = setCpuProbe(r, opt_.probeX, opt_.probeY);
-  if (!attached_) notice(sketch_ + ": --probe " + std::to_string(opt_.probeX) + "," + std::to_string(opt_.probeY) + ": " + kCannotProbe);
+  if (opt_.probes.empty()) return;
+  attached_ = setCpuProbes(r, opt_.probes);
+  if (!attached_) notice(sketch_ + ": --probe: " + kCannotProbe);
+}
+
+// The pixels the renderer keeps: the pointer's first while the overlay is on, then --probe's.
+void ProbeView::setPixels(Renderer& r) {
+  std::vector<std::array<int, 2>> at;
+  if (overlay_) at.push_back({mouseX_, mouseY_});
+  for (const auto& p : opt_.probes) at.push_back(p);
+  setCpuProbes(r, at);
 }
 
 bool ProbeView::consume(const InputEvent& e, Renderer* r) {
   if ((e.type != EventType::KeyDown && e.type != EventType::KeyUp) || e.key != kCoded || e.keyCode != kKeyF1) return false;
-  if (e.type == EventType::KeyDown) {
-    if (r && !setCpuProbe(*r, -1, -1)) {  // (-1, -1): none until the frame sets the pointer's
+  if (e.type == EventType::KeyDown && r) {
+    if (!setCpuProbes(*r, opt_.probes)) {
       if (!said_) notice(sketch_ + ": F1: " + kCannotProbe);
       said_ = true;
       return true;
     }
     overlay_ = !overlay_;
-    if (!overlay_ && r && opt_.hasProbe) setCpuProbe(*r, opt_.probeX, opt_.probeY);  // --probe's pixel again
+    setPixels(*r);
   }
   return true;
 }
@@ -50,7 +58,7 @@ bool ProbeView::consume(const InputEvent& e, Renderer* r) {
 void ProbeView::beforeFrame(Renderer& r, int mouseX, int mouseY) {
   if (!overlay_) return;
   mouseX_ = mouseX, mouseY_ = mouseY;
-  setCpuProbe(r, mouseX, mouseY);
+  setPixels(r);
 }
 
 FrameView ProbeView::view(Renderer& r) {
@@ -61,8 +69,8 @@ FrameView ProbeView::view(Renderer& r) {
 }
 
 bool ProbeView::drawOverlay(Renderer& r, const FrameView& v) {
-  cpu::ProbeReport rep;
-  if (!cpuProbeReport(r, rep)) return false;
+  std::vector<cpu::ProbeReport> reps;
+  if (!cpuProbeReports(r, reps) || reps.empty()) return false;
   if (!font_) {
     font_ = std::make_unique<Font>();
     std::string why;
@@ -70,23 +78,24 @@ bool ProbeView::drawOverlay(Renderer& r, const FrameView& v) {
     if (path.empty() || !font_->open(path, why)) {
       warnOnce("probe:font", sketch_ + ": F1: no font for the probe's overlay (install fonts-dejavu-core, or set P3D_FONT); "
                                        "the numbers go to the terminal instead");
-      for (const std::string& l : rep.lines) notice(l);
+      for (const std::string& l : reps[0].lines) notice(l);
       overlay_ = false;
       return false;
     }
   }
   picture_.assign(v.rgba, v.rgba + size_t(v.width) * size_t(v.height) * 4);
-  drawTextBox(picture_.data(), v.width, v.height, !v.topRowFirst, mouseX_ + 12, mouseY_ + 12, rep.lines, *font_, 9.0f);
+  drawTextBox(picture_.data(), v.width, v.height, !v.topRowFirst, mouseX_ + 12, mouseY_ + 12, reps[0].lines, *font_, 9.0f);
   return true;
 }
 
-std::string ProbeView::report(Renderer& r) {
-  if (!opt_.hasProbe || !attached_) return "";
-  if (overlay_) setCpuProbe(r, opt_.probeX, opt_.probeY);  // (a new record: the last frame's is gone)
-  cpu::ProbeReport rep;
-  if (!cpuProbeReport(r, rep)) return "";
-  std::string text = "probe: ";
-  for (size_t i = 0; i < rep.lines.size(); i++) text += (i ? "  " : "") + rep.lines[i] + "\n";
+std::string ProbeView::report(Renderer& r, int frame) {
+  if (!attached_) return "";
+  std::vector<cpu::ProbeReport> reps;
+  if (!cpuProbeReports(r, reps)) return "";
+  std::string text;
+  for (size_t i = overlay_ ? 1 : 0; i < reps.size(); i++)
+    for (size_t j = 0; j < reps[i].lines.size(); j++)
+      text += (j ? "  " : "probe frame " + std::to_string(frame) + ": ") + reps[i].lines[j] + "\n";
   return text;
 }
 

@@ -22,7 +22,7 @@ class ProbeView {
  public:
   ProbeView(const Options& o, std::string sketch);
   ~ProbeView();
-  // After the renderer exists: sets --probe's pixel (one message if the renderer cannot probe).
+  // After the renderer exists: sets --probe's pixels (one message if the renderer cannot probe).
   void attach(Renderer& r);
   // True for F1's key events (F1 down toggles the overlay): they go no further.
   bool consume(const InputEvent& e, Renderer* r);
@@ -30,10 +30,12 @@ class ProbeView {
   void beforeFrame(Renderer& r, int mouseX, int mouseY);
   // The picture to show: the renderer's, or with the overlay on a copy with it drawn in.
   FrameView view(Renderer& r);
-  // --probe's lines (empty without --probe or when the renderer cannot probe).
-  std::string report(Renderer& r);
+  // --probe's pixels explained, for the frame just saved (empty without --probe, or when the
+  // renderer cannot probe).
+  std::string report(Renderer& r, int frame);
 
  private:
+  void setPixels(Renderer& r);
   bool drawOverlay(Renderer& r, const FrameView& v);
   const Options& opt_;
   std::string sketch_;

@@ -172,6 +172,11 @@ int runSketch(int argc, char** argv, const std::string& name) {
     notice(name + ": " + err);
     saveFailed = true;
   };
+  // --probe: the numbers behind its pixels, with each frame --out saves (probe_view.h).
+  auto printProbe = [&]() {
+    std::string text = c.renderer ? probe.report(*c.renderer, frameCount) : "", why;
+    if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
+  };
 
   long lastTick = 0;  // the last frame (of the events-file count) the loop began
   for (long tick = 1; !failed; tick++) {
@@ -236,6 +241,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
       }
       if (startupMs < 0) startupMs = msSince(gProcessStart);
       if (outEveryFrame) saveTo(out);
+      if (outEveryFrame) printProbe();
     }
     // After this tick's draw(), or with none (noLoop()), the picture as it stands.
     for (size_t i = 0; i < saves.size() && !saveFailed; i++) saveTo(events[saves[i]].event.path);
@@ -265,6 +271,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
     saveTo(out);
     if (!saveFailed) notice(name + ": wrote " + out);
   }
+  if (!failed && !outEveryFrame) printProbe();
   // An events-file save the run never reached (it ended first: --frames, exit(), ESC, the
   // window closed) is output lost: named, exit 1.
   std::vector<size_t> unreached = saves;  // taken this tick, not done: the run stopped first
@@ -296,7 +303,6 @@ int runSketch(int argc, char** argv, const std::string& name) {
     addLine("counters: triangles=%ld draw_calls=%ld renderer=%s backend=\"%s\" device=\"%s\"\n",
             lastCounters.triangles, lastCounters.drawCalls, surface.rendererKind().c_str(),
             surface.backendName().c_str(), c.renderer->description().c_str());
-  if (c.renderer && !failed) text += probe.report(*c.renderer);
   if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
   if (!recorder.close(error)) writeFailed(error);
   if (frameLog && std::fclose(frameLog) != 0)

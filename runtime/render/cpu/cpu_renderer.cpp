@@ -6,6 +6,7 @@
 // samples in cache from the clear to the resolve.
 #include "cpu_renderer.h"
 
+#include <array>
 #include <chrono>
 #include <cstring>
 
@@ -65,7 +66,8 @@ class CpuRenderer final : public Renderer {
     // A clear hides everything before it: those tiles' lists start again.
     for (auto& b : frame_.bins) b.clear();
     command({cpu::Command::ClearAll, c});
-    if (probe_) probe_->noteClear(c, targets_.pattern.count);
+    if (probe_)
+      for (cpu::ProbePixel& p : probe_->pixels) p.noteClear(c, (1u << targets_.pattern.count) - 1);
   }
 
   void draw(const DrawCall& dc) override {
@@ -208,44 +210,53 @@ class CpuRenderer final : public Renderer {
 
  public:
   // --- the pixel probe (probe.h) ---
-  // From now on, what is written into pixel (x, y) (sketch coordinates, y down) is kept. What
-  // the pixel holds already is its starting point (as a clear would be).
-  void setProbe(int x, int y) {
+  // From now on, what is written into the pixels `at` (sketch coordinates, y down; those
+  // outside the picture are left out) is kept. What a pixel holds already is its starting
+  // point, as a clear would be. The same pixels again: their records go on.
+  void setProbes(const std::vector<std::array<int, 2>>& at) {
     flush();
-    if (x < 0 || y < 0 || x >= w_ || y >= h_) {
+    std::vector<std::array<int, 2>> inside;
+    for (const auto& p : at)
+      if (p[0] >= 0 && p[1] >= 0 && p[0] < w_ && p[1] < h_) inside.push_back({p[0], h_ - 1 - p[1]});
+    if (inside.empty()) {
       probe_.reset(), frame_.probe = nullptr;
       return;
     }
     if (!probe_) probe_ = std::make_unique<cpu::ProbeCapture>();
-    if (probe_->x == x && probe_->y == h_ - 1 - y) return;  // the same pixel: its record goes on
-    probe_->x = x, probe_->y = h_ - 1 - y;
-    probe_->writes.clear();
     frame_.probe = probe_.get();
-    // The samples as they are, one "clear" each.
-    const int tile = (probe_->y / cpu::kTile) * targets_.tilesX + x / cpu::kTile;
-    const int lx = x % cpu::kTile, ly = probe_->y % cpu::kTile;
-    const size_t i = size_t(ly) * cpu::kTile + size_t(lx);
-    const bool cleared = targets_.blockState[size_t(tile) * cpu::kBlocksPerTile + size_t((ly / cpu::kBlock) * (cpu::kTile / cpu::kBlock) + lx / cpu::kBlock)] &
-                         cpu::Targets::kColourCleared;
-    for (int s = 0; s < targets_.pattern.count; s++) {
-      glm::vec4 c = targets_.clearColour[size_t(tile)];
-      if (!cleared && targets_.floats) {
-        for (int ch = 0; ch < 4; ch++) c[ch] = targets_.colourFAt(tile)[(size_t(s) * 4 + size_t(ch)) * targets_.planeSize() + i];
-      } else if (!cleared) {
-        const uint32_t v = targets_.colour8At(tile)[size_t(s) * targets_.planeSize() + i];
-        for (int ch = 0; ch < 4; ch++) c[ch] = float((v >> (8 * ch)) & 255) / 255.0f;
+    bool same = inside.size() == probe_->pixels.size();
+    for (size_t i = 0; same && i < inside.size(); i++)
+      same = probe_->pixels[i].x == inside[i][0] && probe_->pixels[i].y == inside[i][1];
+    if (same) return;
+    probe_->pixels.assign(inside.size(), {});
+    for (size_t i = 0; i < inside.size(); i++) {
+      cpu::ProbePixel& px = probe_->pixels[i];
+      px.x = inside[i][0], px.y = inside[i][1];
+      const int tile = (px.y / cpu::kTile) * targets_.tilesX + px.x / cpu::kTile;
+      const int lx = px.x % cpu::kTile, ly = px.y % cpu::kTile;
+      const size_t idx = size_t(ly) * cpu::kTile + size_t(lx);
+      const int block = (ly / cpu::kBlock) * (cpu::kTile / cpu::kBlock) + lx / cpu::kBlock;
+      const bool cleared = targets_.blockState[size_t(tile) * cpu::kBlocksPerTile + size_t(block)] &
+                           cpu::Targets::kColourCleared;
+      for (int s = 0; s < targets_.pattern.count; s++) {
+        glm::vec4 c = targets_.clearColour[size_t(tile)];
+        if (!cleared && targets_.floats) {
+          for (int ch = 0; ch < 4; ch++)
+            c[ch] = targets_.colourFAt(tile)[(size_t(s) * 4 + size_t(ch)) * targets_.planeSize() + idx];
+        } else if (!cleared) {
+          const uint32_t v = targets_.colour8At(tile)[size_t(s) * targets_.planeSize() + idx];
+          for (int ch = 0; ch < 4; ch++) c[ch] = float((v >> (8 * ch)) & 255) / 255.0f;
+        }
+        px.noteClear(c, 1u << s, true);
       }
-      cpu::ProbeWrite w;
-      w.kind = cpu::ProbeWrite::Clear;
-      w.samples = 1u << s;
-      w.colour = c;
-      probe_->writes.push_back(w);
     }
   }
-  bool probeReport(cpu::ProbeReport& out) {
+  bool probeReports(std::vector<cpu::ProbeReport>& out) {
+    out.clear();
     if (!probe_) return false;
     flush();
-    out = cpu::explainProbe(*probe_, targets_.pattern, targets_.floats, probe_->x, h_ - 1 - probe_->y);
+    for (const cpu::ProbePixel& p : probe_->pixels)
+      out.push_back(cpu::explainProbe(p, targets_.pattern, targets_.floats, p.x, h_ - 1 - p.y));
     return true;
   }
 
@@ -286,15 +297,15 @@ class CpuRenderer final : public Renderer {
 
 }  // namespace
 
-bool setCpuProbe(Renderer& r, int x, int y) {
+bool setCpuProbes(Renderer& r, const std::vector<std::array<int, 2>>& pixels) {
   auto* cpu = dynamic_cast<CpuRenderer*>(&r);
-  if (cpu) cpu->setProbe(x, y);
+  if (cpu) cpu->setProbes(pixels);
   return cpu != nullptr;
 }
 
-bool cpuProbeReport(Renderer& r, cpu::ProbeReport& out) {
+bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out) {
   auto* cpu = dynamic_cast<CpuRenderer*>(&r);
-  return cpu && cpu->probeReport(out);
+  return cpu && cpu->probeReports(out);
 }
 
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,

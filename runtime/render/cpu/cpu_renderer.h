@@ -6,7 +6,9 @@
 // (tiles of samples: coverage, depth, colour, blending, resolve), batch.h (shapes collected
 // as P3D collects them). It never loads or calls a GL library.
 #pragma once
+#include <array>
 #include <memory>
+#include <vector>
 #include <string>
 
 #include "../../core/renderer.h"
@@ -24,11 +26,12 @@ struct CpuRendererOptions {
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
                                             std::string& error);
 
-// The pixel probe (probe.h, issue 20): from now on `r` keeps what makes pixel (x, y) (sketch
-// coordinates, y down; outside the picture: no probe). False when r is not the CPU renderer.
+// The pixel probe (probe.h, issue 20): from now on `r` keeps what makes each of `pixels`
+// (sketch coordinates, y down; outside the picture: left out; none: no probe). False when r
+// is not the CPU renderer.
 namespace cpu { struct ProbeReport; }
-bool setCpuProbe(Renderer& r, int x, int y);
-// The probed pixel explained, as of the last frame (false: no probe set, or not the CPU renderer).
-bool cpuProbeReport(Renderer& r, cpu::ProbeReport& out);
+bool setCpuProbes(Renderer& r, const std::vector<std::array<int, 2>>& pixels);
+// Each probed pixel explained, as of the last frame (false: no probe set, or not the CPU renderer).
+bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out);
 
 }  // namespace p3d

@@ -185,17 +185,19 @@ float stored8(float v) { return std::nearbyint(unit(v) * 255.0f) / 255.0f; }
 
 }  // namespace
 
-void ProbeCapture::noteClear(glm::vec4 colour, int samples) {
-  writes.clear();
+void ProbePixel::noteClear(glm::vec4 colour, uint32_t samples, bool earlier) {
+  if (!earlier) writes.clear();
   ProbeWrite w;
   w.kind = ProbeWrite::Clear;
-  w.samples = (1u << samples) - 1;
+  w.earlier = earlier;
+  w.samples = samples;
   w.colour = colour;
   writes.push_back(w);
 }
 
-void ProbeCapture::noteTriangle(const Frame& f, size_t state, const RasterVertex* const v[3],
-                                const float* const attr[3], bool back, uint32_t samples, const float colour[4]) {
+void ProbeCapture::noteTriangle(ProbePixel& p, const Frame& f, size_t state, const RasterVertex* const v[3],
+                                const float* const attr[3], bool back, uint32_t samples, const float colour[4]) const {
+  std::vector<ProbeWrite>& writes = p.writes;
   ProbeWrite w;
   w.samples = samples;
   w.colour = glm::vec4(colour[0], colour[1], colour[2], colour[3]);
@@ -218,7 +220,7 @@ void ProbeCapture::noteTriangle(const Frame& f, size_t state, const RasterVertex
   writes.push_back(w);
 }
 
-ProbeReport explainProbe(const ProbeCapture& capture, const SamplePattern& pattern, bool floatTargets, int x, int y) {
+ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern, bool floatTargets, int x, int y) {
   ProbeReport r;
   const int S = pattern.count;
   const double cx = capture.x + 0.5, cy = capture.y + 0.5;  // the pixel's centre, where colour is evaluated
@@ -236,7 +238,8 @@ ProbeReport explainProbe(const ProbeCapture& capture, const SamplePattern& patte
     glm::vec4 src;
     if (w.kind == ProbeWrite::Clear) {
       src = w.colour;
-      body.push_back("background " + levels(glm::vec3(src)) + ": " + share);
+      body.push_back(std::string(w.earlier ? "the picture before the probe " : "background ") + levels(glm::vec3(src)) +
+                     ": " + share);
     } else {
       src = explainTriangle(w, cx, cy, body);
       body.push_back("  " + share);
@@ -253,7 +256,7 @@ ProbeReport explainProbe(const ProbeCapture& capture, const SamplePattern& patte
       }
       unrounded[s] = c;
       for (int ch = 0; ch < 4; ch++) value[s][ch] = floatTargets ? c[ch] : stored8(c[ch]);
-      who[s] = w.kind == ProbeWrite::Clear ? "background" : w.label.shape + " (draw " + std::to_string(w.label.draw) + ")";
+      who[s] = w.kind == ProbeWrite::Clear ? (w.earlier ? "before" : "background") : w.label.shape + " (draw " + std::to_string(w.label.draw) + ")";
     }
     r.covered = true;
   }

@@ -9,8 +9,8 @@
 // sample's share. Its colour is computed again, not copied from the picture, so the test
 // `probe.*` can hold it to the pixel.
 //
-// Capturing costs nothing when no probe is set (one null pointer test per written group of
-// four pixels).
+// Capturing costs nothing when no probe is set (one test of an empty list per written group
+// of four pixels). Several pixels can be probed at once (the test `probe.*` probes many).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -39,6 +39,7 @@ struct ProbeLabel {
 
 struct ProbeWrite {
   enum Kind : uint8_t { Clear, Triangle } kind = Triangle;
+  bool earlier = false;  // Clear: the sample as it was when the probe was set
   uint32_t samples = 0;  // bit s: sample s was written
   glm::vec4 colour{0};   // Clear: the colour; Triangle: what the rasteriser computed (text only uses it)
   // Triangle:
@@ -50,19 +51,22 @@ struct ProbeWrite {
   bool back = false;
 };
 
+// One probed pixel: what was written into its samples, oldest first (a clear starts again).
+struct ProbePixel {
+  int x = 0, y = 0;  // GL window coordinates (y up)
+  std::vector<ProbeWrite> writes;
+  void noteClear(glm::vec4 colour, uint32_t samples, bool earlier = false);
+};
+
 struct ProbeCapture {
-  int x = -1, y = -1;  // the pixel in GL window coordinates (y up); -1: none
   // Per frame vertex and state of the frame being drawn (cleared with the frame).
   std::vector<ProbeVertex> vertices;
   std::vector<ProbeLabel> labels;
-  // What was written into the pixel, oldest first (cleared by a clear, which it records).
-  std::vector<ProbeWrite> writes;
-
-  void noteClear(glm::vec4 colour, int samples);
+  std::vector<ProbePixel> pixels;
   // From the rasteriser: triangle (corners v of frame f, attributes attr, state index) wrote
-  // `samples` of the pixel with `colour`.
-  void noteTriangle(const Frame& f, size_t state, const RasterVertex* const v[3], const float* const attr[3], bool back,
-                    uint32_t samples, const float colour[4]);
+  // `samples` of pixel p with `colour`.
+  void noteTriangle(ProbePixel& p, const Frame& f, size_t state, const RasterVertex* const v[3],
+                    const float* const attr[3], bool back, uint32_t samples, const float colour[4]) const;
 };
 
 // The probe's answer.
@@ -73,7 +77,7 @@ struct ProbeReport {
   std::vector<std::string> lines;  // the explanation, one line each, for the terminal and the overlay
 };
 
-// The pixel re-derived from `capture` (x, y in sketch coordinates, y down, for the text).
-ProbeReport explainProbe(const ProbeCapture& capture, const SamplePattern& pattern, bool floatTargets, int x, int y);
+// The pixel re-derived from its record (x, y in sketch coordinates, y down, for the text).
+ProbeReport explainProbe(const ProbePixel& pixel, const SamplePattern& pattern, bool floatTargets, int x, int y);
 
 }  // namespace p3d::cpu

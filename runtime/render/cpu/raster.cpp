@@ -121,9 +121,10 @@ class TileRaster {
     for (int s = 0; s < S; s++) ids_[s] = &x_.ids[size_t(s) * t.planeSize()];
     x_.setups.clear();
     x_.planes.clear();
-    const ProbeCapture* p = f.probe;
-    if (p && p->x >= x0_ && p->x < x0_ + kTile && p->y >= y0_ && p->y < y0_ + kTile)
-      probeIdx_ = size_t(p->y - y0_) * kTile + size_t((p->x - x0_) & ~3), probeLane_ = (p->x - x0_) & 3;
+    if (f.probe)
+      for (ProbePixel& p : f.probe->pixels)
+        if (p.x >= x0_ && p.x < x0_ + kTile && p.y >= y0_ && p.y < y0_ + kTile)
+          probes_.push_back({size_t(p.y - y0_) * kTile + size_t((p.x - x0_) & ~3), (p.x - x0_) & 3, &p});
   }
 
   void run() {
@@ -458,7 +459,7 @@ class TileRaster {
           writeSamples(st, s, idx, m, rgba, packed);
           if (writeDepth) store(depth_[s] + idx, select(m, z[s], L::load(depth_[s] + idx)));
         }
-        if (idx == probeIdx_) probeNote(ss, idx, written, rgba);
+        if (!probes_.empty()) probeNote(ss, idx, written, rgba);
       }
       if (!Inside)
         for (int k = 0; k < 3; k++)
@@ -509,7 +510,7 @@ class TileRaster {
             writeSamples(*ss.state, s, idx, ones, rgba, packed, true);
             storeI(ids_[s] + idx, none);
           }
-          if (idx == probeIdx_) probeNote(ss, idx, nullptr, rgba);
+          if (!probes_.empty()) probeNote(ss, idx, nullptr, rgba);
           continue;
         }
         // On an edge: each triangle that shows, in turn.
@@ -532,7 +533,7 @@ class TileRaster {
               ids[s] = select(m[s], none, ids[s]);
               storeI(list[s], ids[s]);
             }
-            if (idx == probeIdx_) probeNote(ss, idx, m, rgba);
+            if (!probes_.empty()) probeNote(ss, idx, m, rgba);
           }
         for (int s = 0; s < S; s++) storeI(ids_[s] + idx, none);
       }
@@ -544,13 +545,17 @@ class TileRaster {
   // The pixel probe (probe.h): triangle ss wrote the samples `masks` selects (null: all) of
   // the group at idx, which holds the probed pixel, with colours rgba.
   void probeNote(const ShadeSetup& ss, size_t idx, const I4* masks, const F4 rgba[4]) {
-    uint32_t samples = 0;
-    for (int s = 0; s < S; s++)
-      if (!masks || (bits(masks[s]) >> probeLane_ & 1)) samples |= 1u << s;
-    if (!samples || idx != probeIdx_) return;
-    const float colour[4] = {lane(rgba[0], probeLane_), lane(rgba[1], probeLane_), lane(rgba[2], probeLane_),
-                             lane(rgba[3], probeLane_)};
-    f_.probe->noteTriangle(f_, size_t(ss.state - f_.states.data()), ss.v, ss.attr, ss.back, samples, colour);
+    for (const ProbeAt& at : probes_) {
+      if (at.idx != idx) continue;
+      uint32_t samples = 0;
+      for (int s = 0; s < S; s++)
+        if (!masks || (bits(masks[s]) >> at.lane & 1)) samples |= 1u << s;
+      if (!samples) continue;
+      const float colour[4] = {lane(rgba[0], at.lane), lane(rgba[1], at.lane), lane(rgba[2], at.lane),
+                               lane(rgba[3], at.lane)};
+      f_.probe->noteTriangle(*at.pixel, f_, size_t(ss.state - f_.states.data()), ss.v, ss.attr, ss.back, samples,
+                             colour);
+    }
   }
 
   // --- colour ---
@@ -719,8 +724,12 @@ class TileRaster {
   float* blockZmax_ = nullptr;
   float* blockZmin_ = nullptr;
   int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
-  size_t probeIdx_ = ~size_t(0);  // the probed pixel's group of four in this tile (none: ~0)
-  int probeLane_ = 0;             // and its lane there
+  struct ProbeAt {     // a probed pixel in this tile: its group of four, its lane there
+    size_t idx;
+    int lane;
+    ProbePixel* pixel;
+  };
+  std::vector<ProbeAt> probes_;  // (empty, no allocation, when nothing is probed here)
 };
 
 // --- the resolve: each pixel's samples averaged ---
