@@ -127,6 +127,9 @@ class GLRenderer final : public Renderer {
     glDeleteFramebuffers(2, fbos);
     GLuint rbs[] = {drawColor_, drawDepth_, resolveColor_};
     glDeleteRenderbuffers(3, rbs);
+    glDeleteFramebuffers(1, &pixelsFbo_);
+    glDeleteTextures(1, &pixelsTexture_);
+    pixelsFbo_ = pixelsTexture_ = 0;
     drawFbo_ = resolveFbo_ = drawColor_ = drawDepth_ = resolveColor_ = 0;
   }
 
@@ -163,6 +166,7 @@ class GLRenderer final : public Renderer {
     immediate_.flush();  // the shapes before this one go first
     const Material& m = dc.material;
     counters.drawCalls++;
+    DepthState depth(dc);
     const GpuMesh& gm = upload(*dc.mesh);
     if (m.hasFill && gm.triIndices > 0) {
       const Program& prog = shaders_.fill(dc);
@@ -206,6 +210,33 @@ class GLRenderer final : public Renderer {
     }
   }
 
+  // updatePixels(): the picture into a texture of the colour format (rows flipped: GL's count
+  // from the bottom), blitted over the draw buffer, which replicates each pixel into its
+  // samples.
+  bool writePixels(const Image& img) override {
+    if (img.width != w_ || img.height != h_ || img.rgba.size() != size_t(w_) * h_ * 4) return false;
+    immediate_.flush();
+    if (!pixelsFbo_) {
+      glGenTextures(1, &pixelsTexture_);
+      glBindTexture(GL_TEXTURE_2D, pixelsTexture_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GLint(colourFormat_), w_, h_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glGenFramebuffers(1, &pixelsFbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, pixelsFbo_);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, pixelsTexture_, 0);
+    }
+    const size_t row = size_t(w_) * 4;
+    std::vector<uint8_t> rows(img.rgba.size());
+    for (int y = 0; y < h_; y++) std::memcpy(&rows[size_t(h_ - 1 - y) * row], &img.rgba[size_t(y) * row], row);
+    glBindTexture(GL_TEXTURE_2D, pixelsTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, pixelsFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo_);
+    glBlitFramebuffer(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    return glGetError() == GL_NO_ERROR;
+  }
+
   bool readPixelsFloat(FloatImage& out) override {
     try {
       out.width = w_;
@@ -242,6 +273,8 @@ class GLRenderer final : public Renderer {
   }
 
  private:
+  GLuint pixelsFbo_ = 0, pixelsTexture_ = 0;  // updatePixels()'s picture (writePixels)
+
   // The resolved picture into `dst`, rows top-down, `pixelBytes` per pixel.
   bool readResolved(GLenum format, GLenum type, size_t pixelBytes, uint8_t* dst) {
     immediate_.flush();

@@ -43,6 +43,7 @@ run dirzero 5 n
 run light9 5 p; run light8 5 q
 run falloff0 5 r; run falloff1 5 s
 run fillneg 5 t; run fill0 5 u; run fill300 5 v; run fill255 5 w; run fillnan 5 x
+run fill300int 5 _; run fillnegint 5 :
 run shine0 5 y; run shine1 5 A; run shineneg 5 B
 run shinemouse 5 C "" --mouse -500,0
 run popmatrix 5 D
@@ -57,6 +58,8 @@ run camera_eye 3 1; run camera_up 3 2; run persp_fov0 3 3; run persp_far 3 4; ru
 run star5000 2 7
 run light_nan 5 8; run ambient_nan 5 9; run ambient_none 5 0
 run translate_overflow 3 '!'; run shape_unended 5 '@'
+run cm_max0 5 .; run ell_neg 5 ,; run ell_pos 5 /; run rect_nan 5 '~'; run rect_rneg 5 %; run rect_sq 5 '&'
+run arc_far 3 '('; run noise_oct 3 ')'; run bez_neg 3 +; run bez_1 3 =
 run size_twice 5 - size_twice
 run size_zero  5 - size_zero
 run size_100   5 - size_100
@@ -116,10 +119,14 @@ check "8 lights: no message" 'quiet light8'
 check "lightFalloff(0,0,0) == lightFalloff(1,0,0)" 'same falloff0 falloff1 && differs falloff1 bg'
 check "lightFalloff(0,0,0): one message" 'once falloff0 "lightFalloff(0.000000, 0.000000, 0.000000): the coefficients must be >= 0 and not all 0; using (1, 0, 0)"'
 
-# fill (PGraphics.colorCalc clamps silently; NaN -> 0)
-check "fill(-50) == fill(0)" 'same fillneg fill0 && quiet fillneg'
-check "fill(300) == fill(255)" 'same fill300 fill255 && quiet fill300'
-check "fill(NAN) == fill(0)" 'same fillnan fill0 && quiet fillnan'
+# fill (PGraphics.colorCalc(float) clamps silently; NaN -> 0 with one message)
+check "fill(-50.0) == fill(0)" 'same fillneg fill0 && quiet fillneg'
+check "fill(300.0) == fill(255)" 'same fill300 fill255 && quiet fill300'
+check "fill(NAN) == fill(0), one message" 'same fillnan fill0 && once fillnan "fill(nan): colour values must be numbers; NaN counts as 0"'
+# fill(int): colorCalc(int)'s rule. 300 has no alpha bits and is above 255: the packed colour
+# 0x0000012C, alpha 0 (nothing drawn, one message); -50 is 0xFFFFFFCE, an opaque colour.
+check "fill(300) (an int): nothing drawn, one message" 'same fill300int bg && once fill300int "fill(300): a whole number above the colorMode() maximum (255) is a packed colour 0x0000012C with alpha 0"'
+check "fill(-50) (an int): the packed colour 0xFFFFFFCE, drawn" 'differs fillnegint bg && ! same fillnegint fill0 && quiet fillnegint'
 check "fill(0) sphere is drawn (black on grey, not background)" 'differs fill0 bg'
 
 # shininess
@@ -205,6 +212,15 @@ check "pointLight/spotLight non-finite: one message each" 'once light_nan "point
 check "ambientLight(NAN, ...) ignored == the scene without it, one message" 'same ambient_nan ambient_none && once ambient_nan "ambientLight(nan, 100.000000, 100.000000, 0.000000, 0.000000, 0.000000): the values must be finite numbers; ignored"'
 check "translate(3e38) twice: the second overflows, ignored with one message; the third brings the sphere back" 'same translate_overflow default && once translate_overflow "): the transformation overflows the float range; ignored"'
 check "beginShape() never ended: one message over 5 frames, the rest drawn" 'same shape_unended default && once shape_unended "beginShape(): no endShape() before the end of the frame; the shape is not drawn"'
+
+# issue 18: 2D primitives, colorMode, noise, curves
+check "colorMode(RGB, 0) is ignored: the default picture, one message" 'same cm_max0 default && once cm_max0 "colorMode(RGB, 0, 0, 0, 0): every maximum must be a positive number; ignored"'
+check "ellipse with negative sizes == the positive ellipse, silent" 'same ell_neg ell_pos && differs ell_pos bg && quiet ell_neg'
+check "rect(NAN, ...): background, one message" 'same rect_nan bg && once rect_nan "rect(nan, 0, 50, 50): the values must be finite numbers; not drawn"'
+check "rect with a negative corner radius == square corners, one message" 'same rect_rneg rect_sq && differs rect_sq bg && once rect_rneg "corner radii must be 0 or more"'
+check "arc from -1e30: drawn, exit 0, silent" 'exits0 arc_far && differs arc_far bg && quiet arc_far'
+check "noiseDetail(2^30): 64 octaves, one message" 'exits0 noise_oct && once noise_oct "noiseDetail(1073741824): more than 64 octaves add nothing a float can hold; using 64"'
+check "bezierDetail(-5) == bezierDetail(1), one message" 'same bez_neg bez_1 && once bez_neg "bezierDetail(-5): the detail must be 1..10000; using 1"'
 
 # no run may leave an error behind: every run exited 0
 allzero=1

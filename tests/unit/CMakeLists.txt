@@ -1,6 +1,6 @@
 # Unit tests: no GL, no window. The API runs against a recording renderer.
 add_executable(test_unit test_state.cpp test_mesh.cpp test_input.cpp test_shapes.cpp test_live.cpp test_options.cpp
-                         test_cpu_renderer.cpp
+                         test_java_reference.cpp test_api_state.cpp test_cpu_renderer.cpp
                          test_failures.cpp ${CMAKE_SOURCE_DIR}/runtime/main/options.cpp
                          ${CMAKE_SOURCE_DIR}/runtime/main/guard.cpp ${CMAKE_SOURCE_DIR}/runtime/main/process_setup.cpp)
 target_include_directories(test_unit PRIVATE ${CMAKE_SOURCE_DIR}/runtime)
