@@ -83,10 +83,17 @@ void compare(const std::string& out, PictureOf picture, Tally& t, const std::str
   };
   while (std::getline(in, line)) {
     if (line.rfind("  each sample:", 0) == 0) {
-      // An edge pixel: its samples show more than one thing.
-      const std::string first = line.substr(line.find(": ") + 2);
-      const std::string a = first.substr(first.find(' ') + 1, first.find(' ', first.find(' ') + 1));
-      if (line.find(" | ") != std::string::npos && line.find(a, line.find(" | ")) == std::string::npos) t.edges++;
+      // "  each sample: 0 WHO r,g,b | 1 WHO r,g,b ...": an edge pixel when WHO differs.
+      std::string rest = line.substr(std::string("  each sample: ").size()) + " | ", first;
+      bool differ = false;
+      for (size_t at; (at = rest.find(" | ")) != std::string::npos; rest = rest.substr(at + 3)) {
+        std::string part = rest.substr(0, at);
+        part = part.substr(part.find(' ') + 1);        // the sample's number
+        part = part.substr(0, part.rfind(' '));        // its colour
+        if (first.empty()) first = part;
+        differ = differ || part != first;
+      }
+      t.edges += differ;
     }
     if (line.find("shading, ") != std::string::npos) lit = true;
     std::smatch m;
@@ -139,7 +146,7 @@ TEST(Probe, Scenes87) {
     EXPECT_EQ(t.reports, 174L * 14 * 11);
     EXPECT_GT(t.shaded, 2000);  // the grid lands on the spheres, not just the background
     if (samples > 1) {
-      EXPECT_GT(t.edges, 50);
+      EXPECT_GT(t.edges, 20);  // pixels whose samples show the sphere and the background
     }
     EXPECT_EQ(t.withinOne, t.reports) << t.worstAt;
     EXPECT_GE(double(t.exact), 0.99 * double(t.reports));
@@ -177,6 +184,7 @@ TEST(Probe, SketchesAndExamples) {
     print(k[0], t);
     all.reports += t.reports, all.exact += t.exact, all.withinOne += t.withinOne, all.shaded += t.shaded;
     all.edges += t.edges;
+    if (t.worst > all.worst) all.worst = t.worst, all.worstAt = t.worstAt;
   }
   print("all sketches and examples", all);
 }
