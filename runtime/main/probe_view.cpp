@@ -2,6 +2,7 @@
 #include "probe_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "../core/message.h"
@@ -70,7 +71,7 @@ FrameView ProbeView::view(Renderer& r) {
 
 bool ProbeView::drawOverlay(Renderer& r, const FrameView& v) {
   std::vector<cpu::ProbeReport> reps;
-  if (!cpuProbeReports(r, reps) || reps.empty()) return false;
+  if (!cpuProbeReports(r, reps, true) || reps.empty()) return false;
   if (!font_) {
     font_ = std::make_unique<Font>();
     std::string why;
@@ -84,7 +85,15 @@ bool ProbeView::drawOverlay(Renderer& r, const FrameView& v) {
     }
   }
   picture_.assign(v.rgba, v.rgba + size_t(v.width) * size_t(v.height) * 4);
-  drawTextBox(picture_.data(), v.width, v.height, !v.topRowFirst, mouseX_ + 12, mouseY_ + 12, reps[0].lines, *font_, 9.0f);
+  // A cross around the probed pixel (the pixel itself left as drawn), then the numbers.
+  for (int d = 2; d <= 5; d++)
+    for (const auto& o : {std::array<int, 2>{d, 0}, {-d, 0}, {0, d}, {0, -d}}) {
+      const int px = mouseX_ + o[0], py = mouseY_ + o[1];
+      if (px < 0 || py < 0 || px >= v.width || py >= v.height) continue;
+      uint8_t* p = &picture_[(size_t(v.topRowFirst ? py : v.height - 1 - py) * size_t(v.width) + size_t(px)) * 4];
+      p[0] = 255, p[1] = 0, p[2] = 255;
+    }
+  drawTextBox(picture_.data(), v.width, v.height, !v.topRowFirst, mouseX_ + 12, mouseY_ + 12, reps[0].lines, *font_, 8.0f);
   return true;
 }
 

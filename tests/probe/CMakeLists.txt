@@ -11,3 +11,8 @@ add_dependencies(test_probe p3d_renderer_scenes ${P3D_CHAPTER_SKETCHES} material
                  fig13_05_cook_torrance_metals fig13_06_constant_vs_smooth fig13_07_08_gouraud_quad
                  fig13_09_gouraud_vs_phong)
 gtest_discover_tests(test_probe TEST_PREFIX "probe." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS probe TIMEOUT 300)
+
+# F1 in a real window (Xvfb): the overlay shows and hides; no sketch or --record sees F1.
+find_program(P3D_PROBE_XVFB_RUN xvfb-run)
+add_test(NAME probe.window_f1 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_probe_window.sh $<TARGET_FILE_DIR:input_probe>)
+set_tests_properties(probe.window_f1 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window RESOURCE_LOCK p3d_window)

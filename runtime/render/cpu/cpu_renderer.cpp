@@ -251,12 +251,12 @@ class CpuRenderer final : public Renderer {
       }
     }
   }
-  bool probeReports(std::vector<cpu::ProbeReport>& out) {
+  bool probeReports(std::vector<cpu::ProbeReport>& out, bool brief) {
     out.clear();
     if (!probe_) return false;
     flush();
     for (const cpu::ProbePixel& p : probe_->pixels)
-      out.push_back(cpu::explainProbe(p, targets_.pattern, targets_.floats, p.x, h_ - 1 - p.y));
+      out.push_back(cpu::explainProbe(p, targets_.pattern, targets_.floats, p.x, h_ - 1 - p.y, brief));
     return true;
   }
 
@@ -303,9 +303,9 @@ bool setCpuProbes(Renderer& r, const std::vector<std::array<int, 2>>& pixels) {
   return cpu != nullptr;
 }
 
-bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out) {
+bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out, bool brief) {
   auto* cpu = dynamic_cast<CpuRenderer*>(&r);
-  return cpu && cpu->probeReports(out);
+  return cpu && cpu->probeReports(out, brief);
 }
 
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,

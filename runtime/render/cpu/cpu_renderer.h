@@ -31,7 +31,8 @@ std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, 
 // is not the CPU renderer.
 namespace cpu { struct ProbeReport; }
 bool setCpuProbes(Renderer& r, const std::vector<std::array<int, 2>>& pixels);
-// Each probed pixel explained, as of the last frame (false: no probe set, or not the CPU renderer).
-bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out);
+// Each probed pixel explained, as of the last frame (false: no probe set, or not the CPU
+// renderer); brief: the overlay's shorter lines (probe.h).
+bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out, bool brief = false);
 
 }  // namespace p3d

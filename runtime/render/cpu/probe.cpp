@@ -29,7 +29,15 @@ std::string num(double v, int decimals = 3) {
   }
   return b;
 }
-std::string vec(glm::vec3 v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+// The overlay's lines are shorter (two decimals, the chapter's Greek letters; probe.h: brief).
+struct Style {
+  bool brief = false;
+  std::string vec(glm::vec3 v) const {
+    const int d = brief ? 2 : 3;
+    return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")";
+  }
+  const char* name(const char* ascii, const char* greek) const { return brief ? greek : ascii; }
+};
 // A colour in 0-255 (the API's units), unrounded.
 std::string levels(glm::vec3 c) { return num(c.r * 255.0, 1) + ", " + num(c.g * 255.0, 1) + ", " + num(c.b * 255.0, 1); }
 double degrees(float cosine) { return std::acos(std::clamp(double(cosine), -1.0, 1.0)) * 180.0 / M_PI; }
@@ -58,11 +66,11 @@ std::string modelParameters(const shading::MaterialParams& m) {
 // The chapter's numbers for every light at one point: vectors, angles, each term (0-255),
 // from lightTerms() and shadeLight(), the functions shadePoint() sums. Returns shadePoint().
 glm::vec3 explainPoint(const shading::MaterialParams& m, const DrawState& st, const ProbeLabel& label, glm::vec3 P,
-                       glm::vec3 N, const std::string& indent, std::vector<std::string>& out) {
+                       glm::vec3 N, const std::string& indent, const Style& y, std::vector<std::string>& out) {
   using namespace shading;
   const int model = m.specularModel;
   const glm::vec3 V = viewDirection(model, P, st.orthographic);
-  out.push_back(indent + "P = " + vec(P) + "  N = " + vec(N) + "  V = " + vec(V));
+  out.push_back(indent + (y.brief ? "" : "P = " + y.vec(P) + "  ") + "N = " + y.vec(N) + "  V = " + y.vec(V));
   for (int i = 0; i < st.lightCount; i++) {
     const LightParams& l = st.lights[i];
     LightTerms t;
@@ -77,10 +85,14 @@ glm::vec3 explainPoint(const shading::MaterialParams& m, const DrawState& st, co
     vec3 H;
     const bool hasH = halfVector(t.L, V, H);
     const vec3 R = reflectDir(t.L, N);
-    out.push_back(indent + name + ": L = " + vec(t.L) + "  H = " + (hasH ? vec(H) : "none (L = -V)") + "  R = " + vec(R));
-    std::string angles = indent + "  alpha " + num(degrees(dot(N, t.L)), 1) + "  gamma " + num(degrees(dot(R, V)), 1);
-    if (hasH) angles += "  xi " + num(degrees(dot(N, H)), 1) + "  theta1 " + num(degrees(dot(V, H)), 1);
-    angles += " deg;  N.L " + num(dot(N, t.L)) + "  falloff " + num(t.falloff) + "  spot " + num(t.spot);
+    out.push_back(indent + name + ": L = " + y.vec(t.L) + "  H = " + (hasH ? y.vec(H) : "none (L = -V)") + "  R = " + y.vec(R));
+    std::string angles = indent + "  " + y.name("alpha ", "\u03b1 ") + num(degrees(dot(N, t.L)), 1) + "  " +
+                         y.name("gamma ", "\u03b3 ") + num(degrees(dot(R, V)), 1);
+    if (hasH)
+      angles += "  " + std::string(y.name("xi ", "\u03be ")) + num(degrees(dot(N, H)), 1) + "  " +
+                y.name("theta1 ", "\u03b8\u2081 ") + num(degrees(dot(V, H)), 1);
+    angles += std::string(y.brief ? "\u00b0  " : " deg;  ") + "N.L " + num(dot(N, t.L)) + "  falloff " + num(t.falloff) +
+              "  spot " + num(t.spot);
     out.push_back(angles);
     out.push_back(indent + "  ambient " + levels(m.ka * one.ambient) + "  diffuse " + levels(vec3(m.kd) * one.diffuse) +
                   "  specular " + levels(m.ks * one.specular));
@@ -125,7 +137,7 @@ void weightsAt(const ProbeWrite& w, double cx, double cy, double out[3]) {
 }
 
 // One triangle's colour at the pixel (rgba, 0-1, unclamped), with its explanation.
-glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, std::vector<std::string>& out) {
+glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, const Style& y, std::vector<std::string>& out) {
   const DrawState& st = w.state;
   const ProbeLabel& lb = w.label;
   const std::string method = methodName(w);
@@ -147,7 +159,7 @@ glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, std::vector
       a[i] = float(wt[0] * w.attr[0][i] + wt[1] * w.attr[1][i] + wt[2] * w.attr[2][i]);
     const PhongPoint p = phongPoint(st, a, w.back);
     out.push_back("  weights " + num(wt[0]) + " " + num(wt[1]) + " " + num(wt[2]) + " mix the corners' P and N; lit at the pixel:");
-    const glm::vec3 c = explainPoint(p.material, st, lb, p.P, p.N, "  ", out);
+    const glm::vec3 c = explainPoint(p.material, st, lb, p.P, p.N, "  ", y, out);
     colour = glm::vec4(c, p.material.kd.a);
   } else {
     const bool flat = method == "flat shading";
@@ -160,9 +172,11 @@ glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, std::vector
       m.kd = v.kd, m.ka = v.ka;
       const glm::vec3 N = w.back && st.twoSided ? -v.N : v.N;  // the back set was lit with -N
       std::vector<std::string> terms;
-      const glm::vec3 c = explainPoint(m, st, lb, v.P, N, "    ", terms);
+      const glm::vec3 c = explainPoint(m, st, lb, v.P, N, "    ", y, terms);
       corner[k] = glm::vec4(c, v.kd.a);
       if (flat && k > 0) continue;  // the three corners were lit at the same centroid
+      // Brief: only the corner that weighs most.
+      if (y.brief && !flat && (wt[k] < wt[(k + 1) % 3] || wt[k] < wt[(k + 2) % 3])) continue;
       out.push_back(flat ? "  lit once, at the triangle's centroid:" : "  corner " + std::to_string(k) + ":");
       out.insert(out.end(), terms.begin(), terms.end());
     }
@@ -220,7 +234,10 @@ void ProbeCapture::noteTriangle(ProbePixel& p, const Frame& f, size_t state, con
   writes.push_back(w);
 }
 
-ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern, bool floatTargets, int x, int y) {
+ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern, bool floatTargets, int x, int y,
+                         bool brief) {
+  Style style;
+  style.brief = brief;
   ProbeReport r;
   const int S = pattern.count;
   const double cx = capture.x + 0.5, cy = capture.y + 0.5;  // the pixel's centre, where colour is evaluated
@@ -241,7 +258,7 @@ ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern
       body.push_back(std::string(w.earlier ? "the picture before the probe " : "background ") + levels(glm::vec3(src)) +
                      ": " + share);
     } else {
-      src = explainTriangle(w, cx, cy, body);
+      src = explainTriangle(w, cx, cy, style, body);
       body.push_back("  " + share);
     }
     for (int s = 0; s < S; s++) {
@@ -256,7 +273,9 @@ ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern
       }
       unrounded[s] = c;
       for (int ch = 0; ch < 4; ch++) value[s][ch] = floatTargets ? c[ch] : stored8(c[ch]);
-      who[s] = w.kind == ProbeWrite::Clear ? (w.earlier ? "before" : "background") : w.label.shape + " (draw " + std::to_string(w.label.draw) + ")";
+      who[s] = w.kind == ProbeWrite::Clear ? (w.earlier ? "before" : "background")
+               : brief ? "draw " + std::to_string(w.label.draw)
+                       : w.label.shape + " (draw " + std::to_string(w.label.draw) + ")";
     }
     r.covered = true;
   }

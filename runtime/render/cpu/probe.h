@@ -78,6 +78,9 @@ struct ProbeReport {
 };
 
 // The pixel re-derived from its record (x, y in sketch coordinates, y down, for the text).
-ProbeReport explainProbe(const ProbePixel& pixel, const SamplePattern& pattern, bool floatTargets, int x, int y);
+// brief: shorter lines for the overlay (two decimals, Greek letters, Gouraud's terms at the
+// corner that weighs most only).
+ProbeReport explainProbe(const ProbePixel& pixel, const SamplePattern& pattern, bool floatTargets, int x, int y,
+                         bool brief = false);
 
 }  // namespace p3d::cpu
