@@ -37,30 +37,21 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
         return false;
       }
       o.frames = n;
-    } else if (a == "--mouse") {
+    } else if (a == "--mouse" || a == "--probe") {
       std::string v;
       if (!need(v)) return false;
+      const bool mouse = a == "--mouse";
+      const long lowest = mouse ? -1000000 : 0;  // the mouse may be outside; a probed pixel may not
       size_t comma = v.find(',');
       long x, y;
       if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
-          x < -1000000 || x > 1000000 || y < -1000000 || y > 1000000) {
-        error = "--mouse needs X,Y (two whole numbers), got '" + v + "'";
+          x < lowest || x > 1000000 || y < lowest || y > 1000000) {
+        error = mouse ? "--mouse needs X,Y (two whole numbers), got '" + v + "'"
+                      : "--probe needs X,Y (the pixel: two whole numbers from 0), got '" + v + "'";
         return false;
       }
-      o.hasMouse = true;
-      o.mouseX = int(x);
-      o.mouseY = int(y);
-    } else if (a == "--probe") {
-      std::string v;
-      if (!need(v)) return false;
-      size_t comma = v.find(',');
-      long x, y;
-      if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
-          x < 0 || x > 1000000 || y < 0 || y > 1000000) {
-        error = "--probe needs X,Y (the pixel: two whole numbers from 0), got '" + v + "'";
-        return false;
-      }
-      o.probes.push_back({int(x), int(y)});
+      if (mouse) o.hasMouse = true, o.mouseX = int(x), o.mouseY = int(y);
+      else o.probes.push_back({int(x), int(y)});
     } else if (a == "--backend") {
       if (!need(o.backend)) return false;
       if (o.backend != "window" && o.backend != "osmesa" && o.backend != "egl") {
