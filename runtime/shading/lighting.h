@@ -358,7 +358,7 @@ INLINE vec3 specularTerm(int model, IN(MaterialParams) m, vec3 L, vec3 P, vec3 N
 // The factors of one light at P (unit normal N): what shadeLight() multiplies, kept in one
 // record so that the pixel probe (runtime/render/cpu/probe.cpp) shows the numbers that made
 // the pixel rather than a second computation of them. A term `flags` leaves out is 0.
-struct LightTerms {
+struct LightFactors {
   vec3 L;         // unit, toward the light
   float falloff;  // f_i: 1 / (c + l d + q d^2), or 1
   float spot;     // s_i: the cone's cos^exponent, or 1
@@ -366,8 +366,8 @@ struct LightTerms {
   vec3 specular;  // specularTerm(): the model's highlight before S_i, f_i, s_i and k_s
 };
 
-INLINE void lightTerms(IN(MaterialParams) m, IN(LightParams) l, int flags, int model, bool orthographic, vec3 P,
-                       vec3 N, OUT(LightTerms) t) {
+INLINE void lightFactors(IN(MaterialParams) m, IN(LightParams) l, int flags, int model, bool orthographic, vec3 P,
+                       vec3 N, OUT(LightFactors) t) {
   vec3 lightPos = vec3(l.position);
   t.L = (flags & LIGHT_DIRECTIONAL) != 0 ? -l.normal : safeNormalize(lightPos - P);
   t.falloff = (flags & LIGHT_FALLOFF) != 0 ? falloffFactor(lightPos, P, l.falloff) : 1.0f;
@@ -383,8 +383,8 @@ INLINE void lightTerms(IN(MaterialParams) m, IN(LightParams) l, int flags, int m
 // (f_i the falloff, s_i the spot factor), only the terms `flags` switch on.
 INLINE void shadeLight(IN(MaterialParams) m, IN(LightParams) l, int flags, int model, bool orthographic, vec3 P,
                 vec3 N, INOUT(LightSum) sum) {
-  LightTerms t;
-  lightTerms(m, l, flags, model, orthographic, P, N, t);
+  LightFactors t;
+  lightFactors(m, l, flags, model, orthographic, P, N, t);
   if ((flags & LIGHT_AMBIENT) != 0) sum.ambient += l.ambient * t.falloff;
   if ((flags & LIGHT_DIFFUSE) != 0) sum.diffuse += l.diffuse * t.falloff * t.spot * t.lambert;
   if ((flags & LIGHT_SPECULAR) != 0) sum.specular += l.specular * t.falloff * t.spot * t.specular;

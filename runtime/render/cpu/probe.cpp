@@ -1,7 +1,7 @@
 // probe.cpp - see probe.h: the record of one pixel, and the pixel explained from it.
 //
 // The colour is computed again here from what the record holds, with the functions that drew
-// it: shadePoint() and lightTerms() (runtime/shading), phongPoint() (phong_pixel.h). What is
+// it: shadePoint() and lightFactors() (runtime/shading), phongPoint() (phong_pixel.h). What is
 // this file's own is the part a student checks by hand: the interpolation weights (the
 // chapter's I_P as barycentric weights, perspective-correct, in double), the blend of
 // translucent fills (P3D's BLEND: rgb = src a + dst (1 - a)) and the resolve (the samples'
@@ -64,7 +64,7 @@ std::string modelParameters(const shading::MaterialParams& m) {
 }
 
 // The chapter's numbers for every light at one point: vectors, angles, each term (0-255),
-// from lightTerms() and shadeLight(), the functions shadePoint() sums. Returns shadePoint().
+// from lightFactors() and shadeLight(), the functions shadePoint() sums. Returns shadePoint().
 glm::vec3 explainPoint(const shading::MaterialParams& m, const DrawState& st, const ProbeLabel& label, glm::vec3 P,
                        glm::vec3 N, const std::string& indent, const Style& y, std::vector<std::string>& out) {
   using namespace shading;
@@ -73,8 +73,8 @@ glm::vec3 explainPoint(const shading::MaterialParams& m, const DrawState& st, co
   out.push_back(indent + (y.brief ? "" : "P = " + y.vec(P) + "  ") + "N = " + y.vec(N) + "  V = " + y.vec(V));
   for (int i = 0; i < st.lightCount; i++) {
     const LightParams& l = st.lights[i];
-    LightTerms t;
-    lightTerms(m, l, l.flags, model, st.orthographic, P, N, t);
+    LightFactors t;
+    lightFactors(m, l, l.flags, model, st.orthographic, P, N, t);
     LightSum one = {vec3(0.0f), vec3(0.0f), vec3(0.0f)};
     shadeLight(m, l, l.flags, model, st.orthographic, P, N, one);
     const std::string name = size_t(i) < label.lights.size() ? label.lights[size_t(i)] : "light " + std::to_string(i);
