@@ -24,9 +24,8 @@ constexpr size_t kMaxWrites = 256;  // a pixel drawn over more often keeps its l
 std::string num(double v, int decimals = 3) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  if (std::string(b) == "-0" || std::string(b).find_first_not_of("-0.") == std::string::npos) {
-    std::snprintf(b, sizeof b, "%.*f", decimals, 0.0);  // no "-0.000"
-  }
+  if (b[0] == '-' && std::string(b).find_first_not_of("-0.") == std::string::npos)
+    std::snprintf(b, sizeof b, "%.*f", decimals, 0.0);  // a tiny negative prints as 0.000, not -0.000
   return b;
 }
 // The overlay's lines are shorter (two decimals, the chapter's Greek letters; probe.h: brief).
