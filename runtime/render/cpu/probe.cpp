@@ -192,17 +192,18 @@ glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, const Style
   return colour;
 }
 
-float unit(float v) { return std::min(1.0f, std::max(0.0f, v)); }  // NaN -> 0, as the buffers store it
 // A colour channel stored in an RGBA8 sample: the nearest level, halves to even (cvtps2dq).
 float stored8(float v) { return std::nearbyint(unit(v) * 255.0f) / 255.0f; }
 
 }  // namespace
 
-void ProbePixel::noteClear(glm::vec4 colour, uint32_t samples, bool earlier) {
-  if (!earlier) writes.clear();
+void ProbePixel::noteClear(glm::vec4 colour, uint32_t samples, const char* source) {
+  for (ProbeWrite& old : writes) old.samples &= ~samples;
+  writes.erase(std::remove_if(writes.begin(), writes.end(), [](const ProbeWrite& o) { return o.samples == 0; }),
+               writes.end());
   ProbeWrite w;
   w.kind = ProbeWrite::Clear;
-  w.earlier = earlier;
+  w.source = source;
   w.samples = samples;
   w.colour = colour;
   writes.push_back(w);
@@ -254,7 +255,8 @@ ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern
     glm::vec4 src;
     if (w.kind == ProbeWrite::Clear) {
       src = w.colour;
-      body.push_back(std::string(w.earlier ? "the picture before the probe " : "background ") + levels(glm::vec3(src)) +
+      const std::string source = w.source;
+      body.push_back((source == "before" ? "the picture before the probe" : source) + " " + levels(glm::vec3(src)) +
                      ": " + share);
     } else {
       src = explainTriangle(w, cx, cy, style, body);
@@ -272,7 +274,7 @@ ProbeReport explainProbe(const ProbePixel& capture, const SamplePattern& pattern
       }
       unrounded[s] = c;
       for (int ch = 0; ch < 4; ch++) value[s][ch] = floatTargets ? c[ch] : stored8(c[ch]);
-      who[s] = w.kind == ProbeWrite::Clear ? (w.earlier ? "before" : "background")
+      who[s] = w.kind == ProbeWrite::Clear ? std::string(w.source)
                : brief ? "draw " + std::to_string(w.label.draw)
                        : w.label.shape + " (draw " + std::to_string(w.label.draw) + ")";
     }

@@ -39,7 +39,9 @@ struct ProbeLabel {
 
 struct ProbeWrite {
   enum Kind : uint8_t { Clear, Triangle } kind = Triangle;
-  bool earlier = false;  // Clear: the sample as it was when the probe was set
+  // Clear: what set the samples: "background" (a clear), "updatePixels()" (the picture
+  // written), "before" (the sample as it was when the probe was set).
+  const char* source = "background";
   uint32_t samples = 0;  // bit s: sample s was written
   glm::vec4 colour{0};   // Clear: the colour; Triangle: what the rasteriser computed (text only uses it)
   // Triangle:
@@ -55,7 +57,8 @@ struct ProbeWrite {
 struct ProbePixel {
   int x = 0, y = 0;  // GL window coordinates (y up)
   std::vector<ProbeWrite> writes;
-  void noteClear(glm::vec4 colour, uint32_t samples, bool earlier = false);
+  // Samples set to `colour` by `source` (see ProbeWrite::source); what was there is gone.
+  void noteClear(glm::vec4 colour, uint32_t samples, const char* source = "background");
 };
 
 struct ProbeCapture {
