@@ -9,7 +9,7 @@ target_compile_definitions(test_probe PRIVATE P3D_RENDERER_SCENES="$<TARGET_FILE
 add_dependencies(test_probe p3d_renderer_scenes ${P3D_CHAPTER_SKETCHES} materialProperties all_models
                  fig13_01_shading_vs_shadowing fig13_02_04_reflection_vectors fig13_03_phong fig13_04_blinn
                  fig13_05_cook_torrance_metals fig13_06_constant_vs_smooth fig13_07_08_gouraud_quad
-                 fig13_09_gouraud_vs_phong)
+                 fig13_09_gouraud_vs_phong api_tour)
 gtest_discover_tests(test_probe TEST_PREFIX "probe." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS probe TIMEOUT 300)
 
 # F1 in a real window (Xvfb): the overlay shows and hides; no sketch or --record sees F1.

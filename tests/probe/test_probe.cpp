@@ -155,7 +155,12 @@ TEST(Probe, Scenes87) {
 
 // The chapter's sketches and every example, their last frame.
 TEST(Probe, SketchesAndExamples) {
-  const char* sketches[][2] = {
+  struct Case {
+    const char* exe;
+    const char* args;
+    int step = 23;  // the grid's spacing
+  };
+  const Case sketches[] = {
       {"ambient", "--mouse 100,80 --frames 2"},
       {"specular", "--mouse 399,150 --frames 2"},
       {"shininess", "--mouse 100,80 --frames 2"},
@@ -170,18 +175,20 @@ TEST(Probe, SketchesAndExamples) {
       {"fig13_06_constant_vs_smooth", "--mouse 100,80 --frames 2"},
       {"fig13_07_08_gouraud_quad", "--mouse 100,80 --frames 2"},
       {"fig13_09_gouraud_vs_phong", "--mouse 100,80 --frames 2"},
+      // Every API call (120 x 90): 2D shapes, curves, strokes, text, loadPixels()/updatePixels().
+      {"api_tour", "--frames 10 --probe 0,0 --probe 2,2", 7},  // (pixels[0] = get(1, 1); set(2, 2, ...))
   };
   Tally all;
-  for (const auto& k : sketches) {
-    const fs::path png = tempDir() / (std::string(k[0]) + ".png");
+  for (const Case& k : sketches) {
+    const fs::path png = tempDir() / (std::string(k.exe) + ".png");
     // The pictures are up to 640 x 480; probes outside one are left out by the renderer.
-    const std::string out = run(std::string(P3D_BIN_DIR) + "/" + k[0],
-                                std::string(k[1]) + " --out '" + png.string() + "'" + grid(640, 480, 23));
+    const std::string out = run(std::string(P3D_BIN_DIR) + "/" + k.exe,
+                                std::string(k.args) + " --out '" + png.string() + "'" + grid(640, 480, k.step));
     Tally t;
-    compare(out, [&](int) { return png.string(); }, t, k[0]);
-    EXPECT_GT(t.reports, 100) << k[0];
-    EXPECT_EQ(t.withinOne, t.reports) << k[0] << ": " << t.worstAt;
-    print(k[0], t);
+    compare(out, [&](int) { return png.string(); }, t, k.exe);
+    EXPECT_GT(t.reports, 100) << k.exe;
+    EXPECT_EQ(t.withinOne, t.reports) << k.exe << ": " << t.worstAt;
+    print(k.exe, t);
     all.reports += t.reports, all.exact += t.exact, all.withinOne += t.withinOne, all.shaded += t.shaded;
     all.edges += t.edges;
     if (t.worst > all.worst) all.worst = t.worst, all.worstAt = t.worstAt;
