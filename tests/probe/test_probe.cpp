@@ -209,6 +209,11 @@ TEST(Probe, SaysWhatMadeThePixel) {
   out = run(bin + "/shininess", "--frames 2 --out '" + (tempDir() / "g.png").string() + "' --probe 150,140");
   for (const char* word : {"Gouraud shading", "corner 0:", "corner 2:", "corners ", "perspective-correct", "directionalLight"})
     EXPECT_NE(out.find(word), std::string::npos) << word << " in\n" << out;
+  // Flat shading (fig13_06, left): lit once at the centroid, and named a sphere (its flat copy).
+  out = run(bin + "/fig13_06_constant_vs_smooth", "--mouse 200,90 --frames 2 --out '" + (tempDir() / "f.png").string() +
+                                                      "' --probe 150,180");
+  for (const char* word : {"sphere() 12x12 (draw 1, fill): flat shading", "lit once, at the triangle's centroid"})
+    EXPECT_NE(out.find(word), std::string::npos) << word << " in\n" << out;
   // A background pixel is the background.
   out = run(bin + "/shininess", "--frames 2 --out '" + (tempDir() / "g.png").string() + "' --probe 2,2");
   EXPECT_NE(out.find("background 32.0, 32.0, 32.0"), std::string::npos) << out;

@@ -303,8 +303,11 @@ class CpuRenderer final : public Renderer {
     const Mesh* m = dc.mesh;
     if (std::string(part) == "text") l.shape = "text()";
     else if (dc.immediate) l.shape = "beginShape() shape";
-    else if (m && m->sphereU >= 3) l.shape = "sphere() " + std::to_string(m->sphereU) + "x" + std::to_string(m->sphereV);
-    else if (m && m->closedConvex) l.shape = "box()";
+    // Which built mesh, from its cache key (core/mesh.cpp: bit 62 a sphere with U in bits
+    // 31..60 and V below, bit 63 the box, bit 61 the flat-shading copy of either).
+    else if (m && m->key >> 62 == 1)
+      l.shape = "sphere() " + std::to_string((m->key >> 31) & 0x3FFFFFFF) + "x" + std::to_string(m->key & 0x7FFFFFFF);
+    else if (m && m->key >> 62 == 2) l.shape = "box()";
     static const char* kinds[] = {"ambientLight", "directionalLight", "pointLight", "spotLight"};
     if (dc.lights.enabled)  // the lights shade::lightParams() keeps, in its order
       for (int i = 0; i < dc.lights.count; i++)
