@@ -50,7 +50,8 @@ back=$(compare -metric AE "$work/off.png" "$work/off2.png" null: 2>&1 | cut -d' 
 say "F1 off: $back pixels differ from the first picture"
 [ "${back%.*}" -lt 50 ] 2>/dev/null || fail "F1 again did not hide the overlay ($back pixels differ)"
 
-xdo key --window "$WID" Escape
+# (ESC ends the sketch on its press: the window may be gone before xdotool sends the release.)
+timeout 10 xdotool key --window "$WID" Escape 2>/dev/null
 wait_exit 10
 grep -E "^key(Pressed|Released|Typed) .*keyCode=290$" "$LOG" && fail "the sketch received F1"
 grep -q "keyPressed key=97 keyCode=65" "$LOG" || fail "the key a did not arrive"
