@@ -103,21 +103,24 @@ class PixelColour {
     if (keep) *keep = v[4] * v[4] + v[5] * v[5] <= L::splat(1.0f);
   }
 
-  // Phong shading: the eye-space position and normal interpolated, the lighting evaluated
-  // per pixel (C1) at the point phongPoint() makes of them (the normal renormalised, the one
-  // facing the eye where it vanishes, negated on a back face).
+  // Phong shading: the eye-space position and normal interpolated, the normal made unit
+  // (phongNormal(): the probe's too), the lighting evaluated per pixel (C1).
   void phongShade(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
     const DrawState& st = *ss.state;
     F4 v[13];
     interpolate(ss, px, py, st.attributes, v);
     float out[4][4] = {};
+    shading::MaterialParams m = st.material;
     for (int j = 0; j < 4; j++) {
       if (!(lanesNeeded >> j & 1)) continue;
-      float at[13];
-      for (int a = 0; a < st.attributes; a++) at[a] = lane(v[a], j);
-      const PhongPoint p = phongPoint(st, at, ss.back);  // (phong_pixel.h: the probe's too)
-      const glm::vec3 c = shading::shadePoint(p.material, st.lights, st.lightCount, st.orthographic, p.P, p.N);
-      out[0][j] = c.r, out[1][j] = c.g, out[2][j] = c.b, out[3][j] = p.material.kd.a;
+      const glm::vec3 P(lane(v[0], j), lane(v[1], j), lane(v[2], j));
+      const glm::vec3 N = phongNormal(P, glm::vec3(lane(v[3], j), lane(v[4], j), lane(v[5], j)), ss.back);
+      if (st.vertexColours) {
+        m.kd = glm::vec4(lane(v[6], j), lane(v[7], j), lane(v[8], j), lane(v[9], j));
+        m.ka = glm::vec3(lane(v[10], j), lane(v[11], j), lane(v[12], j));
+      }
+      const glm::vec3 c = shading::shadePoint(m, st.lights, st.lightCount, st.orthographic, P, N);
+      out[0][j] = c.r, out[1][j] = c.g, out[2][j] = c.b, out[3][j] = m.kd.a;
     }
     for (int ch = 0; ch < 4; ch++) rgba[ch] = L::load(out[ch]);
   }

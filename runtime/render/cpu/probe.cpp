@@ -1,7 +1,7 @@
 // probe.cpp - see probe.h: the record of one pixel, and the pixel explained from it.
 //
 // The colour is computed again here from what the record holds, with the functions that drew
-// it: shadePoint() and lightFactors() (runtime/shading), phongPoint() (phong_pixel.h). What is
+// it: shadePoint() and lightFactors() (runtime/shading), phongNormal() (phong_pixel.h). What is
 // this file's own is the part a student checks by hand: the interpolation weights (the
 // chapter's I_P as barycentric weights, perspective-correct, in double), the blend of
 // translucent fills (P3D's BLEND: rgb = src a + dst (1 - a)) and the resolve (the samples'
@@ -156,10 +156,12 @@ glm::vec4 explainTriangle(const ProbeWrite& w, double cx, double cy, const Style
     float a[kMaxAttributes];
     for (int i = 0; i < st.attributes; i++)
       a[i] = float(wt[0] * w.attr[0][i] + wt[1] * w.attr[1][i] + wt[2] * w.attr[2][i]);
-    const PhongPoint p = phongPoint(st, a, w.back);
+    shading::MaterialParams m = st.material;
+    if (st.vertexColours) m.kd = glm::vec4(a[6], a[7], a[8], a[9]), m.ka = glm::vec3(a[10], a[11], a[12]);
+    const glm::vec3 P(a[0], a[1], a[2]), N = phongNormal(P, glm::vec3(a[3], a[4], a[5]), w.back);
     out.push_back("  weights " + num(wt[0]) + " " + num(wt[1]) + " " + num(wt[2]) + " mix the corners' P and N; lit at the pixel:");
-    const glm::vec3 c = explainPoint(p.material, st, lb, p.P, p.N, "  ", y, out);
-    colour = glm::vec4(c, p.material.kd.a);
+    const glm::vec3 c = explainPoint(m, st, lb, P, N, "  ", y, out);
+    colour = glm::vec4(c, m.kd.a);
   } else {
     const bool flat = method == "flat shading";
     glm::vec4 corner[3];
