@@ -50,9 +50,9 @@ std::string grid(int w, int h, int step) {
 }
 
 // Runs a sketch headless with `args`; its stdout.
-std::string run(const std::string& exe, const std::string& args, int* rc = nullptr) {
+std::string run(const std::string& exe, const std::string& args, int* rc = nullptr, const std::string& env = "") {
   const fs::path out = tempDir() / "stdout.txt";
-  const std::string cmd = "'" + exe + "' --headless " + args + " > '" + out.string() + "' 2> '" +
+  const std::string cmd = env + " '" + exe + "' --headless " + args + " > '" + out.string() + "' 2> '" +
                           (tempDir() / "stderr.txt").string() + "'";
   const int status = std::system(cmd.c_str());
   if (rc) *rc = status;
@@ -129,20 +129,26 @@ void print(const char* what, const Tally& t) {
 
 }  // namespace
 
-// The 87 scenes, every frame (coverage and shaded), at 4 samples and at 1.
+// The 87 scenes, every frame (coverage and shaded), at 4 samples and at 1, and with float
+// colour buffers at 4 (no rounding per sample: the resolve's mean is rounded once).
 TEST(Probe, Scenes87) {
-  for (int samples : {4, 1}) {
-    const fs::path dir = tempDir() / ("scenes-" + std::to_string(samples));
+  for (int run_ = 0; run_ < 3; run_++) {
+    const int samples = run_ == 1 ? 1 : 4;
+    const bool floats = run_ == 2;
+    const fs::path dir = tempDir() / ("scenes-" + std::to_string(run_));
     fs::create_directories(dir);
     const std::string out = run(P3D_RENDERER_SCENES, "--frames 174 --samples " + std::to_string(samples) + " --out '" +
-                                                         (dir / "f-####.png").string() + "'" + grid(400, 300, 29));
+                                                         (dir / "f-####.png").string() + "'" + grid(400, 300, 29),
+                                nullptr, floats ? "P3D_FLOAT_TARGETS=1" : "");
     Tally t;
     compare(out, [&](int f) {
       char name[32];
       std::snprintf(name, sizeof name, "f-%04d.png", f);
       return (dir / name).string();
     }, t, "renderer_scenes");
-    print(("renderer_scenes, 87 scenes x 2 frames, " + std::to_string(samples) + "x").c_str(), t);
+    print(("renderer_scenes, 87 scenes x 2 frames, " + std::to_string(samples) + "x" + (floats ? ", float targets" : ""))
+              .c_str(),
+          t);
     EXPECT_EQ(t.reports, 174L * 14 * 11);
     EXPECT_GT(t.shaded, 2000);  // the grid lands on the spheres, not just the background
     if (samples > 1) {

@@ -9,8 +9,9 @@ namespace p3d::cpu {
 // P and raw: the eye-space point and normal interpolated at the pixel. Interpolated unit
 // normals are shorter than 1 inside a triangle and vanish where the vertex normals are
 // opposite: then the normal facing the eye stands in (as the GLSL does). A back face is lit
-// with -N (two-sided lighting). (Values in, a value out: a pure function the compiler
-// inlines; passing the material through here cost the Phong-shaded pixels 25 % and more.)
+// with -N (two-sided lighting). (Values in, a value out, which the compiler inlines: a
+// version that passed the material through measured 20 % to 70 % more raster time on
+// fig13_03_phong, at load 3 to 6.)
 inline glm::vec3 phongNormal(glm::vec3 P, glm::vec3 raw, bool back) {
   const float len = glm::length(raw), plen = glm::length(P);
   const glm::vec3 toEye = plen > 0.0f ? -P / plen : glm::vec3(0, 0, 1);
