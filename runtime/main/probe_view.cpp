@@ -28,10 +28,14 @@ const char* kCannotProbe =
 ProbeView::ProbeView(const Options& o, std::string sketch) : opt_(o), sketch_(std::move(sketch)) {}
 ProbeView::~ProbeView() = default;
 
-void ProbeView::attach(Renderer& r) {
+void ProbeView::attach(Renderer& r, int w, int h) {
   if (opt_.probes.empty()) return;
   attached_ = setCpuProbes(r, opt_.probes);
-  if (!attached_) notice(sketch_ + ": --probe: " + kCannotProbe);
+  if (!attached_) return notice(sketch_ + ": --probe: " + kCannotProbe);
+  for (const auto& p : opt_.probes)
+    if (p[0] >= w || p[1] >= h)
+      notice(sketch_ + ": --probe " + std::to_string(p[0]) + "," + std::to_string(p[1]) + " is outside the " +
+             std::to_string(w) + "x" + std::to_string(h) + " picture; that pixel is not probed");
 }
 
 // The pixels the renderer keeps: the pointer's first while the overlay is on, then --probe's.

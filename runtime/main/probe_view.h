@@ -22,8 +22,9 @@ class ProbeView {
  public:
   ProbeView(const Options& o, std::string sketch);
   ~ProbeView();
-  // After the renderer exists: sets --probe's pixels (one message if the renderer cannot probe).
-  void attach(Renderer& r);
+  // After the renderer exists (a w x h picture): sets --probe's pixels (one message if the
+  // renderer cannot probe, one for each pixel outside the picture).
+  void attach(Renderer& r, int w, int h);
   // True for F1's key events (F1 down toggles the overlay): they go no further.
   bool consume(const InputEvent& e, Renderer* r);
   // Before a frame in a window with the overlay on: the probe follows the pointer.

@@ -150,7 +150,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
     surface.present(*c.renderer);  // the renderer draws; the platform side shows it
   }
   ProbeView probe(opt, name);  // --probe X,Y and F1 (probe_view.h)
-  if (!failed && c.renderer) probe.attach(*c.renderer);
+  if (!failed && c.renderer) probe.attach(*c.renderer, ::width, ::height);
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;

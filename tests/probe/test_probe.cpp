@@ -226,7 +226,7 @@ TEST(Probe, SaysWhatMadeThePixel) {
 }
 
 // With the GL renderer: one message, the sketch goes on (exit 0, its picture written).
-TEST(Probe, GlRendererSaysSoAndGoesOn) {
+TEST(Probe, GlRendererAndBadPixelsSaySoAndGoOn) {
   int rc = -1;
   const fs::path png = tempDir() / "gl.png";
   run(std::string(P3D_BIN_DIR) + "/shininess", "--renderer gl --frames 2 --probe 10,10 --out '" + png.string() + "'", &rc);
@@ -236,6 +236,17 @@ TEST(Probe, GlRendererSaysSoAndGoesOn) {
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_NE(ss.str().find("shininess: --probe: the probe reads the CPU renderer"), std::string::npos) << ss.str();
+  // A pixel outside the picture: one message, the others probed, exit 0.
+  const std::string out = run(std::string(P3D_BIN_DIR) + "/shininess", "--frames 2 --probe 500,10 --probe 10,10 --out '" +
+                                                                       png.string() + "'", &rc);
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(out.find("probe frame 2: pixel 10,10: "), std::string::npos) << out;
+  std::ifstream in2(tempDir() / "stderr.txt");
+  std::stringstream err2;
+  err2 << in2.rdbuf();
+  EXPECT_NE(err2.str().find("shininess: --probe 500,10 is outside the 400x300 picture; that pixel is not probed"),
+            std::string::npos)
+      << err2.str();
   // Bad input: a usage error naming the flag (exit 2).
   run(std::string(P3D_BIN_DIR) + "/shininess", "--probe 10", &rc);
   EXPECT_EQ(WEXITSTATUS(rc), 2);
