@@ -57,5 +57,21 @@ grep -E "^key(Pressed|Released|Typed) .*keyCode=290$" "$LOG" && fail "the sketch
 grep -q "keyPressed key=97 keyCode=65" "$LOG" || fail "the key a did not arrive"
 grep -qi "f1\|290" "$work/rec.txt" && fail "--record wrote F1: $(grep -i 'f1\|290' "$work/rec.txt")"
 grep -q " a$" "$work/rec.txt" || fail "--record did not write the key a: $(cat "$work/rec.txt")"
-say "ok: F1 shows and hides the overlay; the sketch and --record never see it"
+
+# With the GL renderer: F1 says once that the probe reads the CPU renderer; the sketch goes on.
+LOG=$work/log-gl.txt
+start_sketch "$bin/input_probe" --renderer gl
+wait_line "$(draw_re)"
+mark
+xdo key --window "$WID" F1
+xdo key --window "$WID" F1
+xdo key --window "$WID" a
+wait_line "keyReleased key=97 keyCode=65"
+wait_line "$(draw_re)"
+n=$(grep -c "F1: the probe reads the CPU renderer" "$work/stderr.txt")
+[ "$n" = 1 ] || fail "with --renderer gl, F1 gave $n messages (want 1): $(cat "$work/stderr.txt")"
+grep -E "^key(Pressed|Released|Typed) .*keyCode=290$" "$LOG" && fail "the GL sketch received F1"
+timeout 10 xdotool key --window "$WID" Escape 2>/dev/null
+wait_exit 10
+say "ok: F1 shows and hides the overlay; the sketch and --record never see it; with GL one message"
 ok=1
