@@ -37,19 +37,21 @@ bool parseOptions(int argc, const char* const* argv, Options& o, std::string& er
         return false;
       }
       o.frames = n;
-    } else if (a == "--mouse") {
+    } else if (a == "--mouse" || a == "--probe") {
       std::string v;
       if (!need(v)) return false;
+      const bool mouse = a == "--mouse";
+      const long lowest = mouse ? -1000000 : 0;  // the mouse may be outside; a probed pixel may not
       size_t comma = v.find(',');
       long x, y;
       if (comma == std::string::npos || !parseWholeNumber(v.substr(0, comma), x) || !parseWholeNumber(v.substr(comma + 1), y) ||
-          x < -1000000 || x > 1000000 || y < -1000000 || y > 1000000) {
-        error = "--mouse needs X,Y (two whole numbers), got '" + v + "'";
+          x < lowest || x > 1000000 || y < lowest || y > 1000000) {
+        error = mouse ? "--mouse needs X,Y (two whole numbers), got '" + v + "'"
+                      : "--probe needs X,Y (the pixel: two whole numbers from 0), got '" + v + "'";
         return false;
       }
-      o.hasMouse = true;
-      o.mouseX = int(x);
-      o.mouseY = int(y);
+      if (mouse) o.hasMouse = true, o.mouseX = int(x), o.mouseY = int(y);
+      else o.probes.push_back({int(x), int(y)});
     } else if (a == "--backend") {
       if (!need(o.backend)) return false;
       if (o.backend != "window" && o.backend != "osmesa" && o.backend != "egl") {
@@ -157,6 +159,12 @@ options:
                      of the CPU renderer's stages; api is the rest of the frame)
   --counters         print triangles and draw calls of the last frame, and which renderer
                      and backend ran, at exit
+  --probe X,Y        print the numbers behind pixel X,Y with each saved frame (the last,
+                     or every one with ####): the shape and lights, N L V H R, the angles,
+                     each term, the weights, each sample's share, the colour before and
+                     after rounding (CPU renderer; repeat the flag for more pixels).
+                     In a window F1 shows them at the pointer (F1 never reaches the
+                     sketch, and --record does not write it)
   --help             this text
 
 Environment: P3D_BACKEND (as --backend), P3D_FLOAT_TARGETS=1 (float colour buffers),

@@ -40,6 +40,7 @@ __attribute__((weak)) void mouseDragged();
 #include "guard.h"
 #include "options.h"
 #include "pacing.h"
+#include "probe_view.h"
 #include "process_setup.h"
 #include "surface.h"
 #include "processing.h"
@@ -148,6 +149,8 @@ int runSketch(int argc, char** argv, const std::string& name) {
     c.endFrame();
     surface.present(*c.renderer);  // the renderer draws; the platform side shows it
   }
+  ProbeView probe(opt, name);  // --probe X,Y and F1 (probe_view.h)
+  if (!failed && c.renderer) probe.attach(*c.renderer, ::width, ::height);
   virtualMs += 1000.0 / c.targetFps;  // the setup() frame takes one period too
 
   std::vector<double> frameMs;
@@ -171,6 +174,11 @@ int runSketch(int argc, char** argv, const std::string& name) {
     notice(name + ": " + err);
     saveFailed = true;
   };
+  // --probe: the numbers behind its pixels, with each frame --out saves (probe_view.h).
+  auto printProbe = [&]() {
+    std::string text = c.renderer ? probe.report(*c.renderer, frameCount) : "", why;
+    if (!text.empty() && !writeChecked(stdout, text, why)) writeFailed("cannot write standard output: " + why);
+  };
 
   long lastTick = 0;  // the last frame (of the events-file count) the loop began
   for (long tick = 1; !failed; tick++) {
@@ -190,6 +198,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
       InputEvent& e = queue[i];
       // A scripted press has no position: it happens where the mouse is.
       if (i >= fromWindow && e.type == EventType::MousePress) e.x = ::mouseX, e.y = ::mouseY;
+      if (probe.consume(e, c.renderer.get())) continue;  // F1: the runtime's, never the sketch's
       if (recorder.isOpen() && !recorder.write(tick, e, error)) {
         writeFailed(error);
         break;
@@ -210,12 +219,13 @@ int runSketch(int argc, char** argv, const std::string& name) {
       Clock::time_point t0 = Clock::now();
       const long long startNs = frameLog ? wallNs() : 0;
       beforeDraw();
+      if (c.renderer) probe.beforeFrame(*c.renderer, ::mouseX, ::mouseY);
       c.beginFrame();
       failed = !guarded(name, "draw", c.callbacks.draw);
       if (failed) break;
       lastCounters = c.renderer->counters;
       c.endFrame();
-      surface.present(*c.renderer);
+      surface.present(probe.view(*c.renderer));
       afterDraw();
       if (frameLog) {
         char line[160];
@@ -233,6 +243,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
       }
       if (startupMs < 0) startupMs = msSince(gProcessStart);
       if (outEveryFrame) saveTo(out);
+      if (outEveryFrame) printProbe();
     }
     // After this tick's draw(), or with none (noLoop()), the picture as it stands.
     for (size_t i = 0; i < saves.size() && !saveFailed; i++) saveTo(events[saves[i]].event.path);
@@ -262,6 +273,7 @@ int runSketch(int argc, char** argv, const std::string& name) {
     saveTo(out);
     if (!saveFailed) notice(name + ": wrote " + out);
   }
+  if (!failed && !outEveryFrame) printProbe();
   // An events-file save the run never reached (it ended first: --frames, exit(), ESC, the
   // window closed) is output lost: named, exit 1.
   std::vector<size_t> unreached = saves;  // taken this tick, not done: the run stopped first

@@ -6,6 +6,7 @@
 // samples in cache from the clear to the resolve.
 #include "cpu_renderer.h"
 
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <new>
@@ -13,6 +14,7 @@
 #include "../../core/message.h"
 #include "batch.h"
 #include "geometry.h"
+#include "probe.h"
 #include "raster.h"
 #include "simd.h"
 #include "workers.h"
@@ -58,6 +60,7 @@ class CpuRenderer final : public Renderer {
   }
 
   void beginFrame(bool clearColor, glm::vec4 color) override {
+    drawNumber_ = 0;
     if (clearColor) clear(color);
     else command({cpu::Command::ClearDepth, glm::vec4(0)});
   }
@@ -67,6 +70,8 @@ class CpuRenderer final : public Renderer {
     // A clear hides everything before it: those tiles' lists start again.
     for (auto& b : frame_.bins) b.clear();
     command({cpu::Command::ClearAll, c});
+    if (probe_)
+      for (cpu::ProbePixel& p : probe_->pixels) p.noteClear(c, (1u << targets_.pattern.count) - 1);
   }
 
   void draw(const DrawCall& dc) override {
@@ -80,12 +85,19 @@ class CpuRenderer final : public Renderer {
     }
     batch_.flush();
     counters.drawCalls++;
+    drawNumber_++;
     const auto start = Clock::now();
     if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) {
+      const size_t first = frame_.states.size();
       geometry_.fill(dc, frame_);
       counters.triangles += dc.mesh->triangleCount();
+      if (probe_) labelStates(dc, first, "fill");
     }
-    if (dc.material.hasStroke && dc.strokeMesh && !dc.strokeMesh->lines.empty()) geometry_.meshLines(dc, frame_);
+    if (dc.material.hasStroke && dc.strokeMesh && !dc.strokeMesh->lines.empty()) {
+      const size_t first = frame_.states.size();
+      geometry_.meshLines(dc, frame_);
+      if (probe_) labelStates(dc, first, "stroke");
+    }
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -102,7 +114,10 @@ class CpuRenderer final : public Renderer {
     counters.drawCalls++;
     counters.triangles += long(b.vertices.size() / 15);
     const auto start = Clock::now();
+    drawNumber_++;
+    const size_t first = frame_.states.size();
     geometry_.glyphs(b, frame_);
+    if (probe_) labelStates(DrawCall{}, first, "text");
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -148,6 +163,11 @@ class CpuRenderer final : public Renderer {
     if (img.width != w_ || img.height != h_ || img.rgba.size() != size_t(w_) * size_t(h_) * 4) return false;
     flush();  // the draws before it are under it
     cpu::writePicture(targets_, img.rgba.data());
+    if (probe_)  // (probe.h) the probed pixels' samples now hold the image's colour
+      for (cpu::ProbePixel& p : probe_->pixels) {
+        const uint8_t* c = &img.rgba[(size_t(h_ - 1 - p.y) * size_t(w_) + size_t(p.x)) * 4];
+        p.noteClear(glm::vec4(c[0], c[1], c[2], c[3]) / 255.0f, (1u << targets_.pattern.count) - 1, "updatePixels()");
+      }
     return true;
   }
 
@@ -181,9 +201,14 @@ class CpuRenderer final : public Renderer {
   void drawImmediate(const DrawCall& dc) {
     const auto start = Clock::now();
     const ImmediateGeometry& g = *dc.immediate;
+    drawNumber_++;
+    size_t first = frame_.states.size();
     if (dc.material.hasFill && dc.mesh && !dc.mesh->triangles.empty()) geometry_.fill(dc, frame_);
+    if (probe_) labelStates(dc, first, "fill"), first = frame_.states.size();
     if (g.pointCount() > 0) geometry_.points(dc, frame_);
+    if (probe_) labelStates(dc, first, "point"), first = frame_.states.size();
     if (g.segmentCount() > 0) geometry_.strokes(dc, frame_);
+    if (probe_) labelStates(dc, first, "stroke");
     counters.vertexMs += msSince(start);
     bounded();
   }
@@ -212,7 +237,84 @@ class CpuRenderer final : public Renderer {
     counters.rasterMs += wall * (1 - share);
     counters.resolveMs += wall * share;
     frame_.reset();
+    if (probe_) probe_->vertices.clear(), probe_->labels.clear();
     glyphsPending_ = false;
+  }
+
+ public:
+  // --- the pixel probe (probe.h) ---
+  // From now on, what is written into the pixels `at` (sketch coordinates, y down; those
+  // outside the picture are left out) is kept. What a pixel holds already is its starting
+  // point, as a clear would be. The same pixels again: their records go on.
+  void setProbes(const std::vector<std::array<int, 2>>& at) {
+    flush();
+    std::vector<std::array<int, 2>> inside;
+    for (const auto& p : at)
+      if (p[0] >= 0 && p[1] >= 0 && p[0] < w_ && p[1] < h_) inside.push_back({p[0], h_ - 1 - p[1]});
+    if (inside.empty()) {
+      probe_.reset(), frame_.probe = nullptr;
+      return;
+    }
+    if (!probe_) probe_ = std::make_unique<cpu::ProbeCapture>();
+    frame_.probe = probe_.get();
+    bool same = inside.size() == probe_->pixels.size();
+    for (size_t i = 0; same && i < inside.size(); i++)
+      same = probe_->pixels[i].x == inside[i][0] && probe_->pixels[i].y == inside[i][1];
+    if (same) return;
+    probe_->pixels.assign(inside.size(), {});
+    for (size_t i = 0; i < inside.size(); i++) {
+      cpu::ProbePixel& px = probe_->pixels[i];
+      px.x = inside[i][0], px.y = inside[i][1];
+      const int tile = (px.y / cpu::kTile) * targets_.tilesX + px.x / cpu::kTile;
+      const int lx = px.x % cpu::kTile, ly = px.y % cpu::kTile;
+      const size_t idx = size_t(ly) * cpu::kTile + size_t(lx);
+      const int block = (ly / cpu::kBlock) * (cpu::kTile / cpu::kBlock) + lx / cpu::kBlock;
+      const bool cleared = targets_.blockState[size_t(tile) * cpu::kBlocksPerTile + size_t(block)] &
+                           cpu::Targets::kColourCleared;
+      for (int s = 0; s < targets_.pattern.count; s++) {
+        glm::vec4 c = targets_.clearColour[size_t(tile)];
+        if (!cleared && targets_.floats) {
+          for (int ch = 0; ch < 4; ch++)
+            c[ch] = targets_.colourFAt(tile)[(size_t(s) * 4 + size_t(ch)) * targets_.planeSize() + idx];
+        } else if (!cleared) {
+          const uint32_t v = targets_.colour8At(tile)[size_t(s) * targets_.planeSize() + idx];
+          for (int ch = 0; ch < 4; ch++) c[ch] = float((v >> (8 * ch)) & 255) / 255.0f;
+        }
+        px.noteClear(c, 1u << s, "before");
+      }
+    }
+  }
+  bool probeReports(std::vector<cpu::ProbeReport>& out, bool brief) {
+    out.clear();
+    if (!probe_) return false;
+    flush();
+    for (const cpu::ProbePixel& p : probe_->pixels)
+      out.push_back(cpu::explainProbe(p, targets_.pattern, targets_.floats, p.x, h_ - 1 - p.y, brief));
+    return true;
+  }
+
+ private:
+  // The probe's names for the frame states [first, end) that one draw call made.
+  void labelStates(const DrawCall& dc, size_t first, const char* part) {
+    if (frame_.states.size() <= first) return;
+    cpu::ProbeLabel l;
+    l.part = part;
+    l.draw = drawNumber_;
+    const Mesh* m = dc.mesh;
+    if (std::string(part) == "text") l.shape = "text()";
+    else if (dc.immediate) l.shape = "beginShape() shape";
+    // Which built mesh, from its cache key (core/mesh.cpp: bit 62 a sphere with U in bits
+    // 31..60 and V below, bit 63 the box, bit 61 the flat-shading copy of either).
+    else if (m && m->key >> 62 == 1)
+      l.shape = "sphere() " + std::to_string((m->key >> 31) & 0x3FFFFFFF) + "x" + std::to_string(m->key & 0x7FFFFFFF);
+    else if (m && m->key >> 62 == 2) l.shape = "box()";
+    static const char* kinds[] = {"ambientLight", "directionalLight", "pointLight", "spotLight"};
+    if (dc.lights.enabled)  // the lights shade::lightParams() keeps, in its order
+      for (int i = 0; i < dc.lights.count; i++)
+        if (shading::lightFlags(dc.lights.light[size_t(i)], dc.material) != 0)
+          l.lights.push_back(std::string(kinds[int(dc.lights.light[size_t(i)].kind)]) + " " + std::to_string(i + 1));
+    probe_->labels.resize(frame_.states.size());
+    for (size_t i = first; i < frame_.states.size(); i++) probe_->labels[i] = l;
   }
 
   int w_ = 0, h_ = 0;
@@ -225,9 +327,22 @@ class CpuRenderer final : public Renderer {
   cpu::ImmediateBatch batch_;
   uint64_t atlasVersion_ = 0;
   bool glyphsPending_ = false;  // text in the frame not drawn yet
+  int drawNumber_ = 0;          // draw calls this frame (the probe's "draw N")
+  std::unique_ptr<cpu::ProbeCapture> probe_;
 };
 
 }  // namespace
+
+bool setCpuProbes(Renderer& r, const std::vector<std::array<int, 2>>& pixels) {
+  auto* cpu = dynamic_cast<CpuRenderer*>(&r);
+  if (cpu) cpu->setProbes(pixels);
+  return cpu != nullptr;
+}
+
+bool cpuProbeReports(Renderer& r, std::vector<cpu::ProbeReport>& out, bool brief) {
+  auto* cpu = dynamic_cast<CpuRenderer*>(&r);
+  return cpu && cpu->probeReports(out, brief);
+}
 
 std::unique_ptr<Renderer> createCpuRenderer(int width, int height, int samples, const CpuRendererOptions& options,
                                             std::string& error) {

@@ -15,6 +15,7 @@
 #include <new>
 
 #include "pixel_colour.h"
+#include "probe.h"
 #include "simd.h"
 
 namespace p3d::cpu {
@@ -69,6 +70,10 @@ class TileRaster {
     for (int s = 0; s < S; s++) ids_[s] = &x_.ids[size_t(s) * t.planeSize()];
     x_.setups.clear();
     x_.planes.clear();
+    if (f.probe)
+      for (ProbePixel& p : f.probe->pixels)
+        if (p.x >= x0_ && p.x < x0_ + kTile && p.y >= y0_ && p.y < y0_ + kTile)
+          probes_.push_back({size_t(p.y - y0_) * kTile + size_t((p.x - x0_) & ~3), (p.x - x0_) & 3, &p});
   }
 
   void run() {
@@ -397,13 +402,15 @@ class TileRaster {
         I4 keep = ones;
         colourAt(ss, px, py, bits(any), rgba, &keep);
         const I4 packed = Float ? L::splatI(0) : pack(rgba);
+        I4 written[S];
         for (int s = 0; s < S; s++) {
-          const I4 m = pass[s] & keep;
+          const I4 m = written[s] = pass[s] & keep;
           if (bits(m) != 15) all = false;
           if (!bits(m)) continue;
           writeSamples(st, s, idx, m, rgba, packed);
           if (writeDepth) store(depth_[s] + idx, select(m, z[s], L::load(depth_[s] + idx)));
         }
+        if (!probes_.empty()) probeNote(ss, idx, written, rgba);
       }
       if (!Inside)
         for (int k = 0; k < 3; k++)
@@ -454,6 +461,7 @@ class TileRaster {
             writeSamples(*ss.state, s, idx, ones, rgba, packed, true);
             storeI(ids_[s] + idx, none);
           }
+          if (!probes_.empty()) probeNote(ss, idx, nullptr, rgba);
           continue;
         }
         // On an edge: each triangle that shows, in turn.
@@ -476,12 +484,29 @@ class TileRaster {
               ids[s] = select(m[s], none, ids[s]);
               storeI(list[s], ids[s]);
             }
+            if (!probes_.empty()) probeNote(ss, idx, m, rgba);
           }
         for (int s = 0; s < S; s++) storeI(ids_[s] + idx, none);
       }
     x_.setups.clear();
     x_.planes.clear();
     dirtyX0_ = dirtyY0_ = kTile, dirtyX1_ = dirtyY1_ = -1;
+  }
+
+  // The pixel probe (probe.h): triangle ss wrote the samples `masks` selects (null: all) of
+  // the group at idx, which holds the probed pixel, with colours rgba.
+  void probeNote(const ShadeSetup& ss, size_t idx, const I4* masks, const F4 rgba[4]) {
+    for (const ProbeAt& at : probes_) {
+      if (at.idx != idx) continue;
+      uint32_t samples = 0;
+      for (int s = 0; s < S; s++)
+        if (!masks || (bits(masks[s]) >> at.lane & 1)) samples |= 1u << s;
+      if (!samples) continue;
+      const float colour[4] = {lane(rgba[0], at.lane), lane(rgba[1], at.lane), lane(rgba[2], at.lane),
+                               lane(rgba[3], at.lane)};
+      f_.probe->noteTriangle(*at.pixel, f_, size_t(ss.state - f_.states.data()), ss.v, ss.attr, ss.back, samples,
+                             colour);
+    }
   }
 
   // --- colour: pixel_colour.h (interpolation, Gouraud, Phong, text) ---
@@ -538,6 +563,12 @@ class TileRaster {
   float* blockZmax_ = nullptr;
   float* blockZmin_ = nullptr;
   int dirtyX0_ = kTile, dirtyX1_ = -1, dirtyY0_ = kTile, dirtyY1_ = -1;  // pixels with deferred samples
+  struct ProbeAt {     // a probed pixel in this tile: its group of four, its lane there
+    size_t idx;
+    int lane;
+    ProbePixel* pixel;
+  };
+  std::vector<ProbeAt> probes_;  // (empty, no allocation, when nothing is probed here)
 };
 
 template <class L>
