@@ -17,6 +17,7 @@
 #include <cmath>
 #include <vector>
 
+#include "phong_pixel.h"
 #include "raster.h"
 #include "simd.h"
 
@@ -102,10 +103,8 @@ class PixelColour {
     if (keep) *keep = v[4] * v[4] + v[5] * v[5] <= L::splat(1.0f);
   }
 
-  // Phong shading: the eye-space position and normal interpolated, the normal renormalised
-  // (and negated on a back face: two-sided lighting), the lighting evaluated per pixel (C1).
-  // Interpolated unit normals are shorter than 1 inside a triangle and vanish where the
-  // vertex normals are opposite: then the normal facing the eye stands in (as the GLSL does).
+  // Phong shading: the eye-space position and normal interpolated, the normal made unit
+  // (phongNormal(): the probe's too), the lighting evaluated per pixel (C1).
   void phongShade(ShadeSetup& ss, int px, int py, F4 rgba[4], int lanesNeeded) {
     const DrawState& st = *ss.state;
     F4 v[13];
@@ -115,11 +114,7 @@ class PixelColour {
     for (int j = 0; j < 4; j++) {
       if (!(lanesNeeded >> j & 1)) continue;
       const glm::vec3 P(lane(v[0], j), lane(v[1], j), lane(v[2], j));
-      const glm::vec3 raw(lane(v[3], j), lane(v[4], j), lane(v[5], j));
-      const float len = glm::length(raw), plen = glm::length(P);
-      const glm::vec3 toEye = plen > 0.0f ? -P / plen : glm::vec3(0, 0, 1);
-      glm::vec3 N = len > 1e-6f ? raw / len : toEye;
-      if (ss.back) N = -N;
+      const glm::vec3 N = phongNormal(P, glm::vec3(lane(v[3], j), lane(v[4], j), lane(v[5], j)), ss.back);
       if (st.vertexColours) {
         m.kd = glm::vec4(lane(v[6], j), lane(v[7], j), lane(v[8], j), lane(v[9], j));
         m.ka = glm::vec3(lane(v[10], j), lane(v[11], j), lane(v[12], j));
