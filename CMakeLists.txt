@@ -6,11 +6,15 @@
 # sketches/<name>/<name>.cpp becomes build/bin/<name> with no edit here.
 cmake_minimum_required(VERSION 3.18)
 project(p3d LANGUAGES C CXX)
+# The repository's own build, or a part of a student's project (FetchContent, add_subdirectory):
+# then only the runtime and p3d_add_sketch(), not the repository's sketches and tests.
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" P3D_TOP_LEVEL)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # build/compile_commands.json, for editors
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(P3D_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -40,7 +44,7 @@ set(P3D_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
 # --- GL loader (glad 2, generated offline: see runtime/third_party/glad/README.md) --------------
 add_library(glad STATIC runtime/third_party/glad/src/gl.c)
-target_include_directories(glad PUBLIC runtime/third_party/glad/include)
+target_include_directories(glad PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/third_party/glad/include>)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- Shaders embedded as C++ strings (runtime/render/shaders/*.glsl|vert|frag) -----------------
@@ -52,29 +56,30 @@ function(p3d_embed_shaders header)
   string(REPLACE ";" "|" list "${ARGN}")
   add_custom_command(
     OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -DOUT=${header} -DFILES=${list} -P ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
-    DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+    COMMAND ${CMAKE_COMMAND} -DOUT=${header} -DFILES=${list} -P ${PROJECT_SOURCE_DIR}/runtime/render/embed_shaders.cmake
+    DEPENDS ${ARGN} ${PROJECT_SOURCE_DIR}/runtime/render/embed_shaders.cmake
     COMMENT "Embedding shaders into ${header}" VERBATIM)
 endfunction()
 file(GLOB P3D_SHADERS CONFIGURE_DEPENDS runtime/render/shaders/*)
-list(APPEND P3D_SHADERS ${CMAKE_SOURCE_DIR}/runtime/shading/lighting.h
-     ${CMAKE_SOURCE_DIR}/runtime/include/p3d_shading_ids.h)
+list(APPEND P3D_SHADERS ${PROJECT_SOURCE_DIR}/runtime/shading/lighting.h
+     ${PROJECT_SOURCE_DIR}/runtime/include/p3d_shading_ids.h)
 p3d_embed_shaders(${CMAKE_BINARY_DIR}/generated/shaders_embedded.h ${P3D_SHADERS})
 
 # --- p3d_core: the Processing API and its state; no GL, no window (unit-testable) --------------
 file(GLOB P3D_CORE_SOURCES CONFIGURE_DEPENDS runtime/core/*.cpp runtime/api/*.cpp)
 add_library(p3d_core STATIC ${P3D_CORE_SOURCES})
-target_include_directories(p3d_core PUBLIC runtime/include PRIVATE runtime)
+target_include_directories(p3d_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>
+                           $<INSTALL_INTERFACE:include> PRIVATE runtime)
 target_link_libraries(p3d_core PUBLIC glm::glm PNG::PNG Freetype::Freetype)
 target_compile_options(p3d_core PRIVATE ${P3D_WARNINGS})
 
 # --- p3d_platform: the backends (window: GLFW; headless GL: OSMesa, EGL) ------------------------
 file(GLOB P3D_PLATFORM_SOURCES CONFIGURE_DEPENDS runtime/platform/*.cpp)
 if(NOT OSMESA_FOUND)
-  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
+  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${PROJECT_SOURCE_DIR}/runtime/platform/platform_osmesa.cpp)
 endif()
 if(NOT EGL_FOUND)
-  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${CMAKE_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
+  list(REMOVE_ITEM P3D_PLATFORM_SOURCES ${PROJECT_SOURCE_DIR}/runtime/platform/platform_egl.cpp)
 endif()
 add_library(p3d_platform STATIC ${P3D_PLATFORM_SOURCES})
 if(OSMESA_FOUND)
@@ -124,7 +129,7 @@ function(p3d_add_cpu_renderer target root)
   endif()
 endfunction()
 file(GLOB P3D_CPU_SOURCES CONFIGURE_DEPENDS runtime/render/cpu/*.cpp)
-p3d_add_cpu_renderer(p3d_cpu ${CMAKE_SOURCE_DIR}/runtime ${P3D_CPU_SOURCES})
+p3d_add_cpu_renderer(p3d_cpu ${PROJECT_SOURCE_DIR}/runtime ${P3D_CPU_SOURCES})
 
 # --- p3d: main() and the frame loop; a sketch links this ----------------------------------------
 add_library(p3d_runner OBJECT runtime/main/runner.cpp runtime/main/options.cpp runtime/main/surface.cpp
@@ -136,8 +141,13 @@ target_compile_options(p3d_runner PRIVATE ${P3D_WARNINGS})
 add_library(p3d STATIC $<TARGET_OBJECTS:p3d_runner>)
 target_link_libraries(p3d PUBLIC p3d_gl p3d_cpu p3d_platform p3d_core)
 
+# Processing's .pde sketches: pde2cpp, p3d_java, p3d_add_pde_sketch() (cmake/P3dPde.cmake).
+include(cmake/P3dPde.cmake)
+
 # p3d_add_sketches(<dir>): each <dir>/<name>.cpp and <dir>/<name>/<name>.cpp (with every
-# .cpp beside it) becomes the executable <name>.
+# .cpp beside it) becomes the executable <name>; so does a Processing sketch folder
+# <dir>/<name>/<name>.pde (with its other tabs); a folder of such sketch folders
+# <dir>/<book>/<name>/<name>.pde becomes build/bin/<book>/<name>.
 function(p3d_add_sketches dir)
   file(GLOB singles CONFIGURE_DEPENDS ${dir}/*.cpp)
   foreach(src ${singles})
@@ -154,15 +164,23 @@ function(p3d_add_sketches dir)
       add_executable(${name} ${srcs})
       target_link_libraries(${name} PRIVATE p3d)
       target_compile_options(${name} PRIVATE ${P3D_WARNINGS})
+    elseif(IS_DIRECTORY ${folder} AND EXISTS ${folder}/${name}.pde)
+      p3d_add_pde_sketch(${name} ${folder})
+    elseif(IS_DIRECTORY ${folder})
+      p3d_add_pde_sketchbook(${folder})
     endif()
   endforeach()
 endfunction()
 
-p3d_add_sketches(${CMAKE_SOURCE_DIR}/sketches)
-p3d_add_sketches(${CMAKE_SOURCE_DIR}/examples)
-add_subdirectory(runtime/tools)
+if(P3D_TOP_LEVEL)
+  p3d_add_sketches(${PROJECT_SOURCE_DIR}/sketches)
+  p3d_add_sketches(${PROJECT_SOURCE_DIR}/examples)
+  add_subdirectory(runtime/tools)
 
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
 endif()
+
+include(cmake/P3dInstall.cmake)  # cmake --install: find_package(p3d) for a student's project
