@@ -19,6 +19,7 @@
 
 #include "core/message.h"
 #include "render/cpu/cpu_renderer.h"
+#include "render/cpu/raster.h"
 
 namespace {
 
@@ -311,6 +312,33 @@ TEST(CpuRaster, SseLanesEqualTheScalarLanes) {
                                     << (first < a.rgba.size() ? int(a.rgba[first]) : -1) << " against "
                                     << (first < b.rgba.size() ? int(b.rgba[first]) : -1);
       if (floats) EXPECT_TRUE(sse.floats().rgb == ref.floats().rgb) << samples << "x float";
+    }
+}
+
+// The resolve returns a pixel whose samples are all equal as it is, without averaging them
+// (targets.cpp): sound only if the average gives back every level. Each level v (all four
+// channels) in a group of four pixels with equal samples (the shortcut) and in a group whose
+// fourth pixel's samples differ (the average, for the other three): both must give v.
+TEST(CpuRaster, ResolveOfEqualSamplesIsTheSample) {
+  for (int samples : {2, 4, 8})
+    for (bool reference : {false, true}) {
+      p3d::cpu::Targets t;
+      ASSERT_TRUE(p3d::cpu::allocateTargets(t, 8, 256, p3d::cpu::standardPattern(samples), false));
+      std::fill(t.blockState.begin(), t.blockState.end(), uint8_t(0));  // every sample as written here
+      for (int v = 0; v < 256; v++) {
+        const int tile = v / p3d::cpu::kTile;
+        const size_t row = size_t(v % p3d::cpu::kTile) * p3d::cpu::kTile;
+        const uint32_t level = uint32_t(v) * 0x01010101u;
+        for (int s = 0; s < samples; s++)
+          for (int x = 0; x < 8; x++)
+            t.colour8At(tile)[size_t(s) * t.planeSize() + row + size_t(x)] = x == 7 ? (s % 2 ? ~0u : 0u) : level;
+        t.dirty[size_t(tile)] = 1;
+      }
+      for (int tile = 0; tile < t.tiles(); tile++) p3d::cpu::resolveTile(t, tile, reference);
+      for (int v = 0; v < 256; v++)
+        for (int x = 0; x < 7; x++)
+          ASSERT_EQ(t.picture8[size_t(v) * 8 + size_t(x)], uint32_t(v) * 0x01010101u)
+              << samples << "x, level " << v << ", pixel " << x << (x < 4 ? " (equal samples)" : " (averaged)");
     }
 }
 

@@ -92,6 +92,16 @@ template <class L>
 typename L::F4 channel(typename L::I4 packed, int ch) {
   return toFloat(shiftRight(packed, 8 * ch) & L::splatI(255)) * L::splat(1.0f / 255.0f);
 }
+template <class L, int S>
+typename L::I4 mean8(const typename L::I4 samples[S]) {
+  typename L::I4 out = L::splatI(0);
+  for (int ch = 0; ch < 4; ch++) {
+    typename L::F4 acc = channel<L>(samples[0], ch);
+    for (int s = 1; s < S; s++) acc = acc + channel<L>(samples[s], ch);
+    out = out | shiftLeft(roundToInt(acc * L::splat(1.0f / float(S)) * L::splat(255.0f)), 8 * ch);
+  }
+  return out;
+}
 template <class L, int S, bool Float>
 void resolveTileT(Targets& t, int tile) {
   using F4 = typename L::F4;
@@ -131,14 +141,17 @@ void resolveTileT(Targets& t, int tile) {
         storeI(px8, L::loadI(t.colour8At(tile) + i));
       } else {
         I4 samples[S];
-        for (int s = 0; s < S; s++) samples[s] = L::loadI(t.colour8At(tile) + size_t(s) * t.planeSize() + i);
-        I4 out = L::splatI(0);
-        for (int ch = 0; ch < 4; ch++) {
-          F4 acc = channel<L>(samples[0], ch);
-          for (int s = 1; s < S; s++) acc = acc + channel<L>(samples[s], ch);
-          out = out | shiftLeft(roundToInt(acc * L::splat(1.0f / float(S)) * L::splat(255.0f)), 8 * ch);
+        I4 same = L::splatI(-1);
+        for (int s = 0; s < S; s++) {
+          samples[s] = L::loadI(t.colour8At(tile) + size_t(s) * t.planeSize() + i);
+          same = same & (samples[s] == samples[0]);
         }
-        storeI(px8, out);
+        // Four pixels whose samples are all equal (inside a triangle, or the background beside
+        // it: most of a frame) are their samples: the mean gives back every level v from v/255
+        // summed S times (S = 2, 4, 8; all 256 levels checked by the test
+        // CpuRaster.ResolveOfEqualSamplesIsTheSample). Skipping it: ambient's resolve (2x,
+        // 400x300, --stats' resolve_ms) 0.067 -> 0.048 ms a frame, 3.5% of its frame.
+        storeI(px8, bits(same) == 15 ? samples[0] : mean8<L, S>(samples));
       }
       if (n == 4) std::memcpy(out8 + lx, px8, 16);
       else std::memcpy(out8 + lx, px8, size_t(n) * 4);
