@@ -268,7 +268,8 @@ TEST(CpuRaster, BlendsAsP3d) {
     Scene s(8, 8, 1, floats);
     s.clear(kBlue);
     s.draw({{{-8, -8, 0}, {24, -8, 0}, {-8, 24, 0}, glm::vec4(1, 0, 0, 0.5f)}});
-    const uint8_t* p = at(s.image(), 3, 3);
+    const p3d::Image img = s.image();  // kept: p points into it
+    const uint8_t* p = at(img, 3, 3);
     EXPECT_EQ(int(p[0]), 128);
     EXPECT_EQ(int(p[1]), 0);
     EXPECT_EQ(int(p[2]), 128);
